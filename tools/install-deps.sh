@@ -1,0 +1,33 @@
+#!/bin/sh
+# Installs every Debian package the project needs to build the OSG fork, the
+# project's own targets and to run the test suite. Idempotent; uses sudo when
+# not run as root.
+set -eu
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+here=$(cd "$(dirname "$0")" && pwd)
+
+PACKAGES="
+  build-essential cmake ninja-build ccache pkg-config quilt dpkg-dev patch
+  libgl-dev libgl1-mesa-dev libx11-dev libxext-dev libxrandr-dev libxinerama-dev
+  zlib1g-dev libpng-dev libjpeg-dev libfreetype-dev libopenexr-dev libimath-dev
+
+  libosmesa6-dev libegl-dev
+  xvfb xauth xdotool clang-format
+  libopenscenegraph-dev openscenegraph
+"
+
+missing=""
+for p in $PACKAGES; do
+  dpkg-query -W -f='${Status}\n' "$p" 2>/dev/null | grep -q 'install ok installed' || missing="$missing $p"
+done
+
+sh "$here/enable-deb-src.sh"
+if [ -n "$missing" ]; then
+  echo "install-deps: installing:$missing"
+  $SUDO apt-get update -q
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing
+elif ! apt-get indextargets --format '$(CREATED_BY)' 2>/dev/null | grep -qx Sources ||
+     [ -z "$(ls /var/lib/apt/lists/*Sources* 2>/dev/null)" ]; then
+  $SUDO apt-get update -q
+fi
