@@ -1,0 +1,89 @@
+cmake_minimum_required(VERSION 3.16)
+project(osgRaytrace VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+option(OSGRT_USE_SYSTEM_OSG
+  "Build against the distribution's OpenSceneGraph instead of the patched fork (fast iteration; tests that need the fork report themselves skipped)"
+  OFF)
+
+# --- OpenSceneGraph: the patched fork (default) or the system's ------------
+if(NOT OSGRT_USE_SYSTEM_OSG)
+  if(NOT OSGRT_OSG_PREFIX)
+    message(STATUS "Building or reusing the patched OpenSceneGraph 3.6.5 fork (tools/build-osg-fork.sh)")
+    execute_process(
+      COMMAND sh "${CMAKE_SOURCE_DIR}/tools/build-osg-fork.sh"
+      OUTPUT_VARIABLE fork_output
+      RESULT_VARIABLE fork_result)
+    if(NOT fork_result EQUAL 0)
+      message(FATAL_ERROR "Building the OpenSceneGraph fork failed (tools/build-osg-fork.sh exit ${fork_result})")
+    endif()
+    string(STRIP "${fork_output}" fork_output)
+    string(REGEX REPLACE ".*\n" "" fork_prefix "${fork_output}")
+  else()
+    set(fork_prefix "${OSGRT_OSG_PREFIX}")
+  endif()
+  if(NOT EXISTS "${fork_prefix}/.osgrt-complete")
+    message(FATAL_ERROR "No complete OpenSceneGraph fork at '${fork_prefix}'")
+  endif()
+  set(OSGRT_OSG_PREFIX "${fork_prefix}" CACHE PATH "Prefix of the patched OpenSceneGraph fork" FORCE)
+  set(OSG_DIR "${OSGRT_OSG_PREFIX}")
+  list(PREPEND CMAKE_PREFIX_PATH "${OSGRT_OSG_PREFIX}")
+  set(OSGRT_HAVE_FORK ON)
+else()
+  set(OSGRT_HAVE_FORK OFF)
+endif()
+
+find_package(OpenSceneGraph 3.6.5 REQUIRED
+  COMPONENTS osgDB osgGA osgUtil osgViewer osgText)
+find_package(OpenThreads REQUIRED)
+
+if(OSGRT_HAVE_FORK)
+  # FindOpenSceneGraph also searches system paths; make sure it found the fork.
+  string(FIND "${OSG_INCLUDE_DIR}" "${OSGRT_OSG_PREFIX}" at)
+  if(NOT at EQUAL 0)
+    message(FATAL_ERROR "FindOpenSceneGraph picked '${OSG_INCLUDE_DIR}', not the fork at '${OSGRT_OSG_PREFIX}'")
+  endif()
+  set(OSGRT_OSG_LIBDIR "${OSGRT_OSG_PREFIX}/lib")
+  set(OSGRT_OSG_BINDIR "${OSGRT_OSG_PREFIX}/bin")
+else()
+  get_filename_component(OSGRT_OSG_LIBDIR "${OSG_LIBRARY}" DIRECTORY)
+  set(OSGRT_OSG_BINDIR "")
+endif()
+set(OSGRT_OSG_PLUGINDIR "${OSGRT_OSG_LIBDIR}/osgPlugins-${OPENSCENEGRAPH_VERSION}")
+message(STATUS "OpenSceneGraph ${OPENSCENEGRAPH_VERSION}: ${OSG_INCLUDE_DIR} (fork: ${OSGRT_HAVE_FORK})")
+
+# One imported target for the whole OSG the project builds against.
+add_library(osgrt_osg INTERFACE)
+target_include_directories(osgrt_osg SYSTEM INTERFACE ${OPENSCENEGRAPH_INCLUDE_DIRS})
+target_link_libraries(osgrt_osg INTERFACE ${OPENSCENEGRAPH_LIBRARIES} ${OPENTHREADS_LIBRARIES})
+add_library(osgRaytrace::osg ALIAS osgrt_osg)
+
+set(CMAKE_BUILD_RPATH "${OSGRT_OSG_LIBDIR}")
+
+# Project binaries land in one place so tests and docs can name them.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+
+add_compile_options(-Wall -Wextra)
+
+configure_file(tools/osgrt-env.sh.in "${CMAKE_BINARY_DIR}/osgrt-env.sh" @ONLY)
+
+enable_testing()
+
+add_subdirectory(headless)
+add_subdirectory(apps)
+add_subdirectory(tests)

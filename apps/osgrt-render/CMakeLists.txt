@@ -1,0 +1,8 @@
+add_executable(osgrt-render
+  ImageOutput.cpp
+  RenderOptions.cpp
+  SceneLoader.cpp
+  main.cpp)
+# osgRaytrace::headless brings OSG after libOSMesa; naming osgRaytrace::osg first here would
+# undo that order (see headless/CMakeLists.txt).
+target_link_libraries(osgrt-render PRIVATE osgRaytrace::headless)

@@ -1,0 +1,42 @@
+# Test registration helper: every test gets the fork's runtime environment, and a
+# test that needs something absent exits 77, which CTest reports as skipped.
+set(OSGRT_TEST_LIBRARY_PATH "${CMAKE_BINARY_DIR}/lib:${OSGRT_OSG_LIBDIR}")
+set(OSGRT_TEST_ENVIRONMENT
+  "OSG_LIBRARY_PATH=${OSGRT_TEST_LIBRARY_PATH}"
+  "OSG_FILE_PATH=${CMAKE_SOURCE_DIR}/scenes"
+  "OSG_NOTIFY_LEVEL=WARN"
+  "OSGRT_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+  "OSGRT_BINARY_DIR=${CMAKE_BINARY_DIR}"
+  "OSGRT_OSG_PREFIX=${OSGRT_OSG_PREFIX}"
+  "OSGRT_HAVE_FORK=${OSGRT_HAVE_FORK}"
+  "OSGRT_SHARED_DATA=${CMAKE_SOURCE_DIR}/../shared/osg-data")
+if(OSGRT_HAVE_FORK)
+  list(APPEND OSGRT_TEST_ENVIRONMENT "PATH=${OSGRT_OSG_BINDIR}:$ENV{PATH}")
+endif()
+
+# osgrt_add_test(NAME name COMMAND cmd... [NEEDS_FORK] [LABELS l...] [TIMEOUT s])
+function(osgrt_add_test)
+  cmake_parse_arguments(T "NEEDS_FORK" "NAME;TIMEOUT" "COMMAND;LABELS;ENVIRONMENT" ${ARGN})
+  if(T_NEEDS_FORK AND NOT OSGRT_HAVE_FORK)
+    add_test(NAME ${T_NAME} COMMAND sh -c "echo 'skipped: needs the patched OSG fork (configured with OSGRT_USE_SYSTEM_OSG=ON)'; exit 77")
+  else()
+    add_test(NAME ${T_NAME} COMMAND ${T_COMMAND})
+  endif()
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  set_tests_properties(${T_NAME} PROPERTIES
+    ENVIRONMENT "${OSGRT_TEST_ENVIRONMENT};${T_ENVIRONMENT}"
+    SKIP_RETURN_CODE 77
+    TIMEOUT ${T_TIMEOUT}
+    LABELS "${T_LABELS}")
+endfunction()
+
+foreach(dir gl)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+osgrt_add_test(NAME clang_format_applied
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/style/check_format.sh" LABELS style)

@@ -1,0 +1,147 @@
+# Tests of headless rendering, osgrt-render and OSG's texture-buffer handling.
+
+set(lit_quad "${PROJECT_SOURCE_DIR}/scenes/lit-quad.osgt")
+set(work "${CMAKE_CURRENT_BINARY_DIR}/work")
+set(system_libosg "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libosg.so.161")
+
+add_library(osgrt_test_image_pixels STATIC ImagePixels.cpp)
+target_link_libraries(osgrt_test_image_pixels PUBLIC osgRaytrace::osg)
+
+add_executable(texture_buffer_no_gl_errors texture_buffer_no_gl_errors.cpp)
+target_link_libraries(texture_buffer_no_gl_errors PRIVATE osgRaytrace::headless ${CMAKE_DL_LIBS})
+
+add_executable(gl_texture_buffer_constants_upstream gl_texture_buffer_constants_upstream.cpp)
+target_link_libraries(gl_texture_buffer_constants_upstream PRIVATE osgRaytrace::osg)
+
+add_executable(osmesa_context_follows_resize osmesa_context_follows_resize.cpp)
+target_link_libraries(osmesa_context_follows_resize PRIVATE osgRaytrace::headless)
+
+add_executable(image_foreground_check image_foreground_check.cpp)
+target_link_libraries(image_foreground_check PRIVATE osgrt_test_image_pixels)
+
+add_executable(image_difference_check image_difference_check.cpp)
+target_link_libraries(image_difference_check PRIVATE osgrt_test_image_pixels)
+
+add_executable(lit_quad_check lit_quad_check.cpp)
+target_link_libraries(lit_quad_check PRIVATE osgrt_test_image_pixels)
+
+# --- TextureBuffer: binds, and raises GL errors only on stock OSG ---------------------------
+osgrt_add_test(NAME texture_buffer_no_gl_errors NEEDS_FORK
+  COMMAND texture_buffer_no_gl_errors --expect fixed
+  LABELS gl)
+# The same binary on Debian's libosg: LD_LIBRARY_PATH beats the fork's RUNPATH, and the two share
+# SONAME and ABI. A system-OSG build runs on Debian's libosg anyway.
+if(OSGRT_HAVE_FORK)
+  set(stock_environment
+    "LD_LIBRARY_PATH=/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}"
+    "OSG_LIBRARY_PATH=/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}")
+else()
+  set(stock_environment "")
+endif()
+osgrt_add_test(NAME texture_buffer_stock_osg_reports_gl_error
+  COMMAND texture_buffer_no_gl_errors --expect stock-bug --expect-osg-library "${system_libosg}"
+  ENVIRONMENT ${stock_environment}
+  LABELS gl)
+
+if(OSGRT_HAVE_FORK)
+  set(texture_mode_expectation fixed)
+else()
+  set(texture_mode_expectation stock-bug)
+endif()
+osgrt_add_test(NAME gl_texture_buffer_constants_upstream
+  COMMAND gl_texture_buffer_constants_upstream --expect ${texture_mode_expectation})
+
+# --- osgrt-render renders through OSMesa and gets the lighting right -------------------------
+osgrt_add_test(NAME headless_renders_through_osmesa
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/headless_renders_through_osmesa.sh"
+    $<TARGET_FILE:osgrt-render> $<TARGET_FILE:image_foreground_check> "${lit_quad}"
+    "${work}/headless"
+  LABELS gl)
+
+osgrt_add_test(NAME lit_quad_matches_analytic_lighting NEEDS_FORK
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/lit_quad_matches_analytic_lighting.sh"
+    $<TARGET_FILE:osgrt-render> $<TARGET_FILE:lit_quad_check> "${lit_quad}"
+    "${work}/lit-quad/lit-quad.exr" 0,-4,0 0,0,0
+  LABELS gl)
+osgrt_add_test(NAME osmesa_context_follows_resize
+  COMMAND osmesa_context_follows_resize
+  LABELS gl)
+# The 8-bit preview path needs no exr plugin, so it also runs on the system OSG.
+osgrt_add_test(NAME lit_quad_preview_matches_analytic_lighting
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/lit_quad_matches_analytic_lighting.sh"
+    $<TARGET_FILE:osgrt-render> $<TARGET_FILE:lit_quad_check> "${lit_quad}"
+    "${work}/lit-quad/lit-quad-preview.png" 0,-4,0 0,0,0
+  LABELS gl)
+
+# A pseudo-loader name: the rot plugin tilts the quad 30 degrees about X, so N.L = cos 30.
+osgrt_add_test(NAME osgrt_render_reads_pseudo_loader_names
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/lit_quad_matches_analytic_lighting.sh"
+    $<TARGET_FILE:osgrt-render> $<TARGET_FILE:lit_quad_check> "${lit_quad}.30,0,0.rot"
+    "${work}/lit-quad/lit-quad-tilted.png" 0,-4,0 0,0,0
+  LABELS gl)
+
+# osgviewer's own screenshot is the reference for --home (needs the fork's capture patch and exr
+# plugin, Xvfb and xdotool). viewer-capture.sh belongs to tests/fork.
+foreach(scene lit-quad.osgt cow.osgt)
+  string(REGEX REPLACE "\\..*" "" scene_name "${scene}")
+  string(REPLACE "-" "_" scene_name "${scene_name}")
+  osgrt_add_test(NAME osgrt_render_home_view_matches_osgviewer_${scene_name} NEEDS_FORK
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/home_view_matches_osgviewer.sh"
+      "${OSGRT_OSG_BINDIR}/osgviewer" "${PROJECT_SOURCE_DIR}/tests/fork/viewer-capture.sh"
+      $<TARGET_FILE:osgrt-render> $<TARGET_FILE:image_difference_check> ${scene}
+      "${work}/home-view-${scene_name}"
+    ENVIRONMENT "OSG_FILE_PATH=${PROJECT_SOURCE_DIR}/scenes:${PROJECT_SOURCE_DIR}/../shared/osg-data"
+    TIMEOUT 120
+    LABELS gl)
+endforeach()
+
+# --- osgrt-render refuses bad input with a distinct status and a message -------------------
+function(osgrt_render_failure_test name exit_code pattern)
+  osgrt_add_test(NAME ${name}
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh" ${exit_code} "${pattern}"
+      $<TARGET_FILE:osgrt-render> ${ARGN}
+    LABELS cli)
+endfunction()
+
+osgrt_render_failure_test(osgrt_render_rejects_missing_file 3
+  "cannot read '.*no-such-scene\\.osgt': file not found"
+  "${work}/no-such-scene.osgt")
+osgrt_render_failure_test(osgrt_render_rejects_non_scene 4
+  "cannot read '.*not-a-scene\\.osgt': it loads as nothing"
+  "${CMAKE_CURRENT_SOURCE_DIR}/data/not-a-scene.osgt")
+osgrt_render_failure_test(osgrt_render_rejects_size_0x0 2
+  "bad --size '0x0': width and height must each be in 1\\.\\.16384"
+  "${lit_quad}" --size 0x0)
+osgrt_render_failure_test(osgrt_render_rejects_size_99999x10 2
+  "bad --size '99999x10': width and height must each be in 1\\.\\.16384"
+  "${lit_quad}" --size 99999x10)
+osgrt_render_failure_test(osgrt_render_rejects_malformed_size 2
+  "bad --size '640by480': expected WIDTHxHEIGHT"
+  "${lit_quad}" --size 640by480)
+osgrt_render_failure_test(osgrt_render_rejects_malformed_camera 2
+  "bad --camera '1,2,3': expected 9 comma-separated numbers"
+  "${lit_quad}" --camera 1,2,3)
+osgrt_render_failure_test(osgrt_render_rejects_zero_frames 2
+  "bad --frames '0': expected a whole number in 1\\.\\.100000"
+  "${lit_quad}" --frames 0)
+osgrt_render_failure_test(osgrt_render_reports_unavailable_gl_version 5
+  "cannot create the offscreen OpenGL context: .*OpenGL 9\\.9 compatibility-profile"
+  "${lit_quad}" --gl 9.9)
+osgrt_render_failure_test(osgrt_render_strict_fails_on_gl_errors 8
+  "--strict: OSG detected [1-9][0-9]* OpenGL error"
+  "${CMAKE_CURRENT_SOURCE_DIR}/data/gl-error-quad.osgt" --strict)
+if(NOT EXISTS "${OSGRT_OSG_PLUGINDIR}/osgdb_exr.so")
+  osgrt_render_failure_test(osgrt_render_reports_missing_exr_plugin 7
+    "cannot write '.*\\.exr': no OpenSceneGraph plugin for '\\.exr' files"
+    "${lit_quad}" -o "${work}/no-plugin.exr")
+endif()
+# Loading GLVND's libGL first reproduces the trap headless/CMakeLists.txt avoids: GL calls hit
+# stubs without a context. osgrt-render must refuse instead of writing a black image.
+set(glvnd_libgl "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libGL.so.1")
+if(EXISTS "${glvnd_libgl}")
+  osgrt_render_failure_test(osgrt_render_refuses_gl_calls_not_reaching_osmesa 5
+    "GL calls do not reach it"
+    "${lit_quad}" --png "${work}/never-written.png")
+  set_property(TEST osgrt_render_refuses_gl_calls_not_reaching_osmesa APPEND PROPERTY
+    ENVIRONMENT "LD_PRELOAD=${glvnd_libgl}")
+endif()

@@ -1,0 +1,25 @@
+#ifndef OSGRT_TESTS_GL_IMAGEPIXELS_H
+#define OSGRT_TESTS_GL_IMAGEPIXELS_H
+
+#include <osg/Image>
+#include <osg/Vec4>
+
+#include <string>
+
+namespace osgrt
+{
+namespace test
+{
+
+/** The RGBA value of pixel (s, t), integer data normalised to [0,1]. Unlike osg::Image::getColor()
+ * it decodes GL_HALF_FLOAT, the type OSG's exr plugin reads, instead of returning white.
+ * Images without alpha read alpha 1.*/
+osg::Vec4 readPixel(const osg::Image& image, int s, int t);
+
+/** "GL_FLOAT", "GL_HALF_FLOAT", "GL_UNSIGNED_BYTE", ... for messages.*/
+std::string dataTypeName(GLenum dataType);
+
+} // namespace test
+} // namespace osgrt
+
+#endif
