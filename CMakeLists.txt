@@ -86,4 +86,5 @@ enable_testing()
 
 add_subdirectory(headless)
 add_subdirectory(apps)
+add_subdirectory(scenes/generator)
 add_subdirectory(tests)

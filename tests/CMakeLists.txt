@@ -40,3 +40,7 @@ endforeach()
 
 osgrt_add_test(NAME clang_format_applied
   COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/style/check_format.sh" LABELS style)
+osgrt_add_test(NAME scenes_match_generator
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/scenes/scenes_match_generator.sh"
+          $<TARGET_FILE:osgrt-make-scenes>
+  LABELS scenes)
