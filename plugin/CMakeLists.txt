@@ -1,0 +1,2 @@
+# The raytrace pseudo-loader and the pipeline stages it is built from, one folder per stage.
+add_subdirectory(collect)

@@ -1,0 +1,217 @@
+#include "SceneCollector.h"
+
+#include "EffectiveState.h"
+#include "GeometryTriangulator.h"
+#include "WorldLight.h"
+
+#include <osg/Billboard>
+#include <osg/Camera>
+#include <osg/Geometry>
+#include <osg/LightSource>
+#include <osg/Notify>
+#include <osg/Transform>
+
+#include <algorithm>
+
+namespace osgrt
+{
+
+namespace
+{
+
+std::string describe(const osg::Node& node)
+{
+    return std::string(node.className()) + " \"" + node.getName() + "\"";
+}
+
+} // namespace
+
+SceneCollector::SceneCollector(const CollectOptions& options)
+    : osg::NodeVisitor(options.traversalMode), _options(options), _marking(options.reflectRules),
+      _state(options.baseStateSet.get())
+{
+    _matrices.push_back(osg::Matrixd::identity());
+    _coefficients.push_back(0.0f);
+}
+
+void SceneCollector::enter(osg::Node& node)
+{
+    _state.push(node.getStateSet());
+    const std::optional<float> own = _marking.ownCoefficient(node, _scene.stats);
+    _coefficients.push_back(own ? *own : _coefficients.back());
+}
+
+void SceneCollector::leave()
+{
+    _state.pop();
+    _coefficients.pop_back();
+}
+
+void SceneCollector::apply(osg::Node& node)
+{
+    enter(node);
+    traverse(node);
+    leave();
+}
+
+void SceneCollector::apply(osg::Transform& transform)
+{
+    osg::Matrixd matrix = _matrices.back();
+    transform.computeLocalToWorldMatrix(matrix, this);
+    _matrices.push_back(matrix);
+    enter(transform);
+    traverse(transform);
+    leave();
+    _matrices.pop_back();
+}
+
+void SceneCollector::apply(osg::Camera& camera)
+{
+    if (getNodePath().size() <= 1)
+    {
+        apply(static_cast<osg::Node&>(camera));
+        return;
+    }
+    ++_scene.stats.camerasSkipped;
+    OSG_INFO << "osgRaytrace: skipping nested " << describe(camera) << ": it renders another view"
+             << std::endl;
+}
+
+void SceneCollector::apply(osg::Billboard& billboard)
+{
+    _scene.stats.drawablesVisited += billboard.getNumDrawables();
+    _scene.stats.skippedBillboardDrawables += billboard.getNumDrawables();
+    OSG_INFO << "osgRaytrace: skipping the drawables of " << describe(billboard)
+             << ": their orientation depends on the eye" << std::endl;
+}
+
+void SceneCollector::apply(osg::LightSource& lightSource)
+{
+    enter(lightSource);
+    if (const osg::Light* light = dynamic_cast<const osg::Light*>(lightSource.getLight()))
+    {
+        const bool eyeRelative = lightSource.getReferenceFrame() == osg::LightSource::ABSOLUTE_RF;
+        CollectedLight collected =
+            makeCollectedLight(*light, eyeRelative ? osg::Matrixd::identity() : _matrices.back(),
+                               CollectedLight::Source::Scene, eyeRelative, lightSource.getName());
+
+        auto sameNumber = std::find_if(_scene.lights.begin(), _scene.lights.end(),
+                                       [&](const CollectedLight& other)
+                                       { return other.lightNum == collected.lightNum; });
+        if (sameNumber != _scene.lights.end())
+        {
+            ++_scene.stats.lightsReplaced;
+            OSG_NOTICE << "osgRaytrace: " << describe(lightSource) << " replaces light "
+                       << collected.lightNum << " of LightSource \"" << sameNumber->name
+                       << "\": GL keeps one set of parameters per light number" << std::endl;
+            *sameNumber = collected;
+        }
+        else
+        {
+            _scene.lights.push_back(collected);
+        }
+    }
+    traverse(lightSource);
+    leave();
+}
+
+void SceneCollector::apply(osg::Drawable& drawable)
+{
+    ++_scene.stats.drawablesVisited;
+    enter(drawable);
+    collectDrawable(drawable);
+    leave();
+}
+
+void SceneCollector::collectDrawable(osg::Drawable& drawable)
+{
+    CollectStats& stats = _scene.stats;
+    const osg::Geometry* geometry = drawable.asGeometry();
+    if (!geometry)
+    {
+        ++stats.skippedNotGeometry;
+        OSG_INFO << "osgRaytrace: skipping " << describe(drawable)
+                 << ": not an osg::Geometry, no arrays to read" << std::endl;
+        return;
+    }
+
+    CollectedDrawable collected;
+    collected.name = drawable.getName();
+    collected.drawable = &drawable;
+    collected.worldMatrix = _matrices.back();
+    collected.reflectionCoefficient = _coefficients.back();
+    readEffectiveState(_state, collected);
+
+    const TriangulationResult result = triangulateGeometry(
+        *geometry, collected.worldMatrix, collected.texture.valid(), collected, stats);
+    switch (result)
+    {
+    case TriangulationResult::Triangles:
+        ++stats.drawablesCollected;
+        if (collected.normalsGenerated) ++stats.drawablesWithGeneratedNormals;
+        _scene.drawables.push_back(std::move(collected));
+        return;
+    case TriangulationResult::NoTriangles:
+        ++stats.drawablesWithoutTriangles;
+        OSG_INFO << "osgRaytrace: " << describe(drawable)
+                 << " has no triangles to raytrace (points/lines only, or all dropped)"
+                 << std::endl;
+        return;
+    case TriangulationResult::SkippedNoVertices:
+        ++stats.skippedNoVertices;
+        OSG_INFO << "osgRaytrace: skipping " << describe(drawable) << ": no vertices" << std::endl;
+        return;
+    case TriangulationResult::SkippedUnreadableVertices:
+        ++stats.skippedUnreadableVertices;
+        OSG_WARN << "osgRaytrace: skipping " << describe(drawable)
+                 << ": its vertex array type holds no positions" << std::endl;
+        return;
+    case TriangulationResult::SkippedDeprecatedData:
+        ++stats.skippedDeprecatedData;
+        OSG_WARN << "osgRaytrace: skipping " << describe(drawable)
+                 << ": deprecated bindings, which OSG 3.6 does not draw either "
+                 << "(call Geometry::fixDeprecatedData())" << std::endl;
+        return;
+    }
+}
+
+CollectedScene SceneCollector::finish()
+{
+    if (_options.viewerHeadlight)
+    {
+        const bool lightZeroTaken =
+            std::any_of(_scene.lights.begin(), _scene.lights.end(),
+                        [](const CollectedLight& light) { return light.lightNum == 0; });
+        if (!lightZeroTaken)
+        {
+            _scene.lights.insert(_scene.lights.begin(),
+                                 makeCollectedLight(*createViewerHeadlight(),
+                                                    osg::Matrixd::identity(),
+                                                    CollectedLight::Source::Headlight, true, ""));
+        }
+    }
+
+    // Braces matter: OSG_NOTICE and OSG_INFO expand to an unbraced if statement.
+    if (_scene.stats.trianglesAccepted == 0)
+    {
+        OSG_NOTICE << "osgRaytrace: the scene has no triangles to raytrace (" << _scene.summary()
+                   << ")" << std::endl;
+    }
+    else
+    {
+        OSG_INFO << "osgRaytrace: " << _scene.summary() << std::endl;
+    }
+
+    CollectedScene result = std::move(_scene);
+    _scene = CollectedScene();
+    return result;
+}
+
+CollectedScene collectScene(osg::Node& root, const CollectOptions& options)
+{
+    SceneCollector collector(options);
+    root.accept(collector);
+    return collector.finish();
+}
+
+} // namespace osgrt
