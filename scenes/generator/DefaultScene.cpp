@@ -26,7 +26,7 @@ osg::ref_ptr<osg::Node> makeDefaultScene()
     root->addChild(makePointLight(0, osg::Vec3(0.0f, 0.0f, 1.85f), osg::Vec4(1, 1, 1, 1), 1.0f,
                                   0.05f, 0.02f, *root->getOrCreateStateSet()));
 
-    // Walls face inwards. The box spans x,y in [-1,1] and z in [0,2].
+    // Walls face inwards (makeQuad faces along u x v). The box spans x,y in [-1,1] and z in [0,2].
     osg::ref_ptr<osg::Geode> floor = makeObject(
         "floor", makeQuad(osg::Vec3(-1, -1, 0), osg::Vec3(2, 0, 0), osg::Vec3(0, 2, 0), true, 16),
         makeMaterial(osg::Vec4(1, 1, 1, 1), noSpecular, 0));
@@ -40,21 +40,21 @@ osg::ref_ptr<osg::Node> makeDefaultScene()
         makeMaterial(white, noSpecular, 0)));
     root->addChild(
         makeObject("back-wall",
-                   makeQuad(osg::Vec3(-1, 1, 0), osg::Vec3(0, 0, 2), osg::Vec3(2, 0, 0), false, 16),
+                   makeQuad(osg::Vec3(-1, 1, 0), osg::Vec3(2, 0, 0), osg::Vec3(0, 0, 2), false, 16),
                    makeMaterial(white, noSpecular, 0)));
     root->addChild(makeObject(
         "left-wall",
-        makeQuad(osg::Vec3(-1, -1, 0), osg::Vec3(0, 0, 2), osg::Vec3(0, 2, 0), false, 16),
+        makeQuad(osg::Vec3(-1, -1, 0), osg::Vec3(0, 2, 0), osg::Vec3(0, 0, 2), false, 16),
         makeMaterial(red, noSpecular, 0)));
     root->addChild(
         makeObject("right-wall",
-                   makeQuad(osg::Vec3(1, -1, 0), osg::Vec3(0, 2, 0), osg::Vec3(0, 0, 2), false, 16),
+                   makeQuad(osg::Vec3(1, -1, 0), osg::Vec3(0, 0, 2), osg::Vec3(0, 2, 0), false, 16),
                    makeMaterial(green, noSpecular, 0)));
 
     // The mirror sits just in front of the back wall so the two never share depth.
     osg::ref_ptr<osg::Geode> mirror = makeObject(
         "mirror",
-        makeQuad(osg::Vec3(-0.8f, 0.98f, 0.3f), osg::Vec3(0, 0, 1.4f), osg::Vec3(1.1f, 0, 0)),
+        makeQuad(osg::Vec3(-0.8f, 0.98f, 0.3f), osg::Vec3(1.1f, 0, 0), osg::Vec3(0, 0, 1.4f)),
         makeMaterial(osg::Vec4(0.1f, 0.1f, 0.1f, 1), osg::Vec4(0.8f, 0.8f, 0.8f, 1), 96));
     setReflectionCoefficient(*mirror, 0.85f);
     root->addChild(mirror);
