@@ -1,0 +1,219 @@
+#include "ReferenceOptions.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <vector>
+
+namespace osgrt::reference
+{
+
+namespace
+{
+
+std::vector<std::string> split(const std::string& text, char separator)
+{
+    std::vector<std::string> parts;
+    std::string::size_type start = 0;
+    for (;;)
+    {
+        const std::string::size_type at = text.find(separator, start);
+        parts.push_back(text.substr(start, at == std::string::npos ? at : at - start));
+        if (at == std::string::npos) return parts;
+        start = at + 1;
+    }
+}
+
+bool parseWhole(const std::string& text, long& value)
+{
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return false;
+    errno = 0;
+    char* end = nullptr;
+    value = std::strtol(text.c_str(), &end, 10);
+    return errno == 0 && *end == '\0';
+}
+
+bool parseNumber(const std::string& text, double& value)
+{
+    if (text.empty()) return false;
+    errno = 0;
+    char* end = nullptr;
+    value = std::strtod(text.c_str(), &end);
+    return errno == 0 && *end == '\0' && std::isfinite(value);
+}
+
+bool parseSize(const std::string& text, CameraRequest& camera, std::string& error)
+{
+    const std::vector<std::string> parts = split(text, 'x');
+    long width = 0, height = 0;
+    if (parts.size() != 2 || !parseWhole(parts[0], width) || !parseWhole(parts[1], height) ||
+        width < 1 || height < 1 || width > ReferenceOptions::maxImageSize ||
+        height > ReferenceOptions::maxImageSize)
+    {
+        error = "bad --size '" + text + "': expected WIDTHxHEIGHT, each in 1.." +
+                std::to_string(ReferenceOptions::maxImageSize);
+        return false;
+    }
+    camera.width = int(width);
+    camera.height = int(height);
+    return true;
+}
+
+bool parseCamera(const std::string& text, CameraRequest& camera, std::string& error)
+{
+    const std::vector<std::string> parts = split(text, ',');
+    double v[9];
+    bool numeric = parts.size() == 9;
+    for (std::size_t i = 0; numeric && i < 9; ++i)
+        numeric = parseNumber(parts[i], v[i]);
+    if (!numeric)
+    {
+        error = "bad --camera '" + text +
+                "': expected 9 comma-separated numbers ex,ey,ez,cx,cy,cz,ux,uy,uz";
+        return false;
+    }
+    camera.eye.set(v[0], v[1], v[2]);
+    camera.center.set(v[3], v[4], v[5]);
+    camera.up.set(v[6], v[7], v[8]);
+    osg::Vec3d look = camera.center - camera.eye, up = camera.up;
+    if (look.normalize() == 0.0 || up.normalize() == 0.0 || (look ^ up).length() < 1e-9)
+    {
+        error = "bad --camera '" + text +
+                "': eye equals centre, or the up vector is zero or parallel to the view";
+        return false;
+    }
+    camera.home = false;
+    return true;
+}
+
+bool parseDepth(const std::string& text, int& depth, std::string& error)
+{
+    long value = 0;
+    if (!parseWhole(text, value) || value > ReferenceOptions::maxDepthLimit)
+    {
+        error = "bad --depth '" + text + "': expected a whole number in 0.." +
+                std::to_string(ReferenceOptions::maxDepthLimit);
+        return false;
+    }
+    depth = int(value);
+    return true;
+}
+
+} // namespace
+
+ReferenceParse parseReferenceOptions(int argc, char** argv, ReferenceOptions& options,
+                                     std::string& error)
+{
+    bool cameraGiven = false, homeGiven = false;
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string argument = argv[i];
+        std::string text;
+        auto value = [&](std::string& into)
+        {
+            if (i + 1 >= argc)
+            {
+                error = "option " + argument + " needs a value";
+                return false;
+            }
+            into = argv[++i];
+            return true;
+        };
+
+        if (argument == "-h" || argument == "--help") return ReferenceParse::ShowHelp;
+        if (argument == "-o" || argument == "--mask" || argument == "--first-hit" ||
+            argument == "--reflection" || argument == "-O")
+        {
+            std::string& target = argument == "-o"             ? options.outputFile
+                                  : argument == "--mask"       ? options.maskFile
+                                  : argument == "--first-hit"  ? options.firstHitFile
+                                  : argument == "--reflection" ? options.reflectionFile
+                                                               : options.readerOptions;
+            if (!value(target)) return ReferenceParse::Invalid;
+        }
+        else if (argument == "--size")
+        {
+            if (!value(text) || !parseSize(text, options.camera, error))
+                return ReferenceParse::Invalid;
+        }
+        else if (argument == "--camera")
+        {
+            if (!value(text) || !parseCamera(text, options.camera, error))
+                return ReferenceParse::Invalid;
+            cameraGiven = true;
+        }
+        else if (argument == "--home")
+        {
+            homeGiven = true;
+        }
+        else if (argument == "--depth")
+        {
+            if (!value(text) || !parseDepth(text, options.maxDepth, error))
+                return ReferenceParse::Invalid;
+        }
+        else if (argument.size() > 1 && argument[0] == '-')
+        {
+            error = "unknown option '" + argument + "'";
+            return ReferenceParse::Invalid;
+        }
+        else if (options.sceneFile.empty())
+        {
+            options.sceneFile = argument;
+        }
+        else
+        {
+            error = "more than one scene file given ('" + options.sceneFile + "' and '" + argument +
+                    "')";
+            return ReferenceParse::Invalid;
+        }
+    }
+
+    if (cameraGiven && homeGiven)
+    {
+        error = "--camera and --home exclude each other";
+        return ReferenceParse::Invalid;
+    }
+    if (options.sceneFile.empty())
+    {
+        error = "no scene FILE given";
+        return ReferenceParse::Invalid;
+    }
+    if (options.outputFile.empty())
+    {
+        error = "no output given (-o out.exr)";
+        return ReferenceParse::Invalid;
+    }
+    return ReferenceParse::Run;
+}
+
+std::string referenceUsage()
+{
+    std::ostringstream text;
+    text << "Usage: osgrt-reference FILE -o out.exr [--size WxH]\n"
+            "                       [--camera ex,ey,ez,cx,cy,cz,ux,uy,uz | --home] [--depth N]\n"
+            "                       [--mask mask.exr] [--first-hit hit.exr]\n"
+            "                       [--reflection refl.exr] [-O \"options\"]\n"
+            "\n"
+            "Ray traces FILE (anything osgDB reads, pseudo-loaders included, but not the\n"
+            ".raytrace wrapper: give the model itself) on the CPU in double precision with the\n"
+            "shading model of docs/shading-model.md, from the camera osgrt-render would use.\n"
+            "\n"
+            "  -o FILE           the image: float RGBA OpenEXR, top row first\n"
+            "  --size WxH        image size (default 640x480)\n"
+            "  --camera ...      look from eye to centre with the given up vector\n"
+            "  --home            the TrackballManipulator's home view (default)\n"
+            "  --depth N         reflection bounces, 0.."
+         << ReferenceOptions::maxDepthLimit
+         << " (default 5; 0: no reflections)\n"
+            "  --mask FILE       R,G,B = 1 where the primary hit is reflective\n"
+            "  --first-hit FILE  channels drawable, triangle, t of the primary hit (-1: none)\n"
+            "  --reflection FILE RGB = traced reflection, A = coefficient (what pass 2 blends)\n"
+            "  -O OPTIONS        osgDB::Options string for loading; its reflect=GLOB:COEF\n"
+            "                    tokens mark nodes reflective as the plugin's would\n"
+            "\n"
+            "Exit status: 0 ok, 2 bad command line, 3 scene not readable, 7 writing failed.\n";
+    return text.str();
+}
+
+} // namespace osgrt::reference

@@ -1,0 +1,43 @@
+#ifndef OSGRT_REFERENCE_REFERENCEOPTIONS_H
+#define OSGRT_REFERENCE_REFERENCEOPTIONS_H
+
+#include "../tracer/ViewerCamera.h"
+
+#include <string>
+
+namespace osgrt::reference
+{
+
+/// osgrt-reference's command line. The camera options mean exactly what they mean to
+/// osgrt-render.
+struct ReferenceOptions
+{
+    static constexpr int maxImageSize = 16384;
+    static constexpr int maxDepthLimit = 64;
+
+    std::string sceneFile;
+    std::string outputFile;     ///< -o: the RGBA float EXR (required)
+    std::string maskFile;       ///< --mask: reflective primary hits
+    std::string firstHitFile;   ///< --first-hit: drawable, triangle, t per pixel
+    std::string reflectionFile; ///< --reflection: pass 2's colour and alpha
+    std::string readerOptions;  ///< -O: osgDB options, also read for reflect= rules
+    CameraRequest camera;
+    int maxDepth = 5;
+};
+
+enum class ReferenceParse
+{
+    Run,
+    ShowHelp,
+    Invalid
+};
+
+/// Parses argv; on Invalid `error` names the bad argument and why.
+ReferenceParse parseReferenceOptions(int argc, char** argv, ReferenceOptions& options,
+                                     std::string& error);
+
+std::string referenceUsage();
+
+} // namespace osgrt::reference
+
+#endif

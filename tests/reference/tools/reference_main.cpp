@@ -1,0 +1,100 @@
+// osgrt-reference: the CPU reference renderer. See referenceUsage() for the command line and
+// docs/shading-model.md for what it computes.
+
+#include "ReferenceOptions.h"
+
+#include "../image/ExrFile.h"
+#include "../tracer/ReferenceRenderer.h"
+#include "../tracer/ViewerCamera.h"
+
+#include "collect/ReflectRule.h"
+#include "collect/SceneCollector.h"
+
+#include <osgDB/FileNameUtils>
+#include <osgDB/Options>
+#include <osgDB/ReadFile>
+
+#include <chrono>
+#include <iostream>
+
+namespace
+{
+
+const char* const program = "osgrt-reference";
+
+enum ExitCode
+{
+    EXIT_OK = 0,
+    EXIT_USAGE = 2,
+    EXIT_SCENE = 3,
+    EXIT_OUTPUT = 7
+};
+
+int fail(int code, const std::string& message)
+{
+    std::cerr << program << ": " << message << std::endl;
+    return code;
+}
+
+int run(const osgrt::reference::ReferenceOptions& options)
+{
+    using namespace osgrt::reference;
+
+    if (osgDB::getLowerCaseFileExtension(options.sceneFile) == "raytrace")
+        return fail(EXIT_USAGE, "'" + options.sceneFile +
+                                    "': give the model without '.raytrace'; the reference traces "
+                                    "the original scene (reflect= rules go in -O)");
+
+    osgrt::CollectOptions collectOptions;
+    std::string error;
+    if (!osgrt::parseReflectOptions(options.readerOptions, collectOptions.reflectRules, error))
+        return fail(EXIT_USAGE, error);
+
+    osg::ref_ptr<osgDB::Options> readerOptions = new osgDB::Options(options.readerOptions);
+    osg::ref_ptr<osg::Node> scene = osgDB::readRefNodeFile(options.sceneFile, readerOptions.get());
+    if (!scene) return fail(EXIT_SCENE, "cannot read a scene from '" + options.sceneFile + "'");
+
+    ViewerCamera camera;
+    if (!ViewerCamera::create(*scene, options.camera, camera, error))
+        return fail(EXIT_SCENE, error);
+
+    const osgrt::CollectedScene collected = osgrt::collectScene(*scene, collectOptions);
+    std::cout << program << ": " << collected.summary() << std::endl;
+
+    const auto start = std::chrono::steady_clock::now();
+    const ReferenceImages images = renderReference(collected, camera, options.maxDepth);
+    const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
+    std::cout << program << ": traced " << camera.width() << "x" << camera.height() << ", depth "
+              << options.maxDepth << ", in " << seconds.count() << " s" << std::endl;
+    for (const std::string& warning : images.warnings)
+        std::cerr << program << ": warning: " << warning << std::endl;
+
+    const std::pair<const std::string*, const FloatImage*> outputs[] = {
+        {&options.outputFile, &images.colour},
+        {&options.maskFile, &images.reflectiveMask},
+        {&options.firstHitFile, &images.firstHit},
+        {&options.reflectionFile, &images.reflection}};
+    for (const auto& output : outputs)
+        if (!output.first->empty() && !writeExr(*output.second, *output.first, error))
+            return fail(EXIT_OUTPUT, error);
+    return EXIT_OK;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    osgrt::reference::ReferenceOptions options;
+    std::string error;
+    switch (osgrt::reference::parseReferenceOptions(argc, argv, options, error))
+    {
+    case osgrt::reference::ReferenceParse::ShowHelp:
+        std::cout << osgrt::reference::referenceUsage();
+        return EXIT_OK;
+    case osgrt::reference::ReferenceParse::Invalid:
+        return fail(EXIT_USAGE, error + " (see " + program + " --help)");
+    case osgrt::reference::ReferenceParse::Run:
+        break;
+    }
+    return run(options);
+}

@@ -1,0 +1,16 @@
+# The reference ray tracer: camera, BVH, GL fixed-function shading per fragment, reflections.
+add_library(osgrt_reference_tracer STATIC
+  Bvh.cpp
+  FixedFunctionLighting.cpp
+  LightPlacement.cpp
+  MaterialColours.cpp
+  ReferenceRenderer.cpp
+  ReflectionTracer.cpp
+  SurfacePoint.cpp
+  SurfaceShader.cpp
+  TexEnvFunction.cpp
+  TextureSampler.cpp
+  TraceScene.cpp
+  TriangleIntersection.cpp
+  ViewerCamera.cpp)
+target_link_libraries(osgrt_reference_tracer PUBLIC osgRaytrace::collect osgrt_reference_image)

@@ -1,0 +1,47 @@
+#ifndef OSGRT_REFERENCE_REFERENCERENDERER_H
+#define OSGRT_REFERENCE_REFERENCERENDERER_H
+
+#include "ViewerCamera.h"
+
+#include "../image/FloatImage.h"
+#include "collect/CollectedScene.h"
+
+#include <string>
+#include <vector>
+
+namespace osgrt::reference
+{
+
+/// Everything one reference render produces; every image is width x height, row 0 on top.
+struct ReferenceImages
+{
+    /// R, G, B, A: the final pixel. Per pixel, with the primary ray's hit at depth 0:
+    ///   no hit:       the clear colour (alpha 1 too)
+    ///   k0 > 0 and maxDepth >= 1:
+    ///                 RGB = (1 - k0) local0 + k0 trace(reflected, 1)
+    ///                 A   = k0 k0 + (1 - k0) a0 (pass 2's BlendFunc(SRC_ALPHA,
+    ///                       ONE_MINUS_SRC_ALPHA) applied to alpha as well)
+    ///   otherwise:    local0 (its alpha: d_cm's, or the unlit colour's, through the TexEnv)
+    FloatImage colour;
+    /// R, G, B = 1 where the primary hit's drawable is reflective (k > 0), else 0; A = 1.
+    FloatImage reflectiveMask;
+    /// "drawable", "triangle", "t": the primary hit (CollectedScene drawable index, triangle
+    /// within it, distance from the eye along the unit ray); -1 in all three where nothing is hit.
+    FloatImage firstHit;
+    /// R, G, B = trace(reflected, 1) and A = k0 where the primary hit reflects, 0 elsewhere: what
+    /// pass 2 writes (and blends with alpha A), so that expected = (1 - A) pass1 + A RGB can be
+    /// formed over any pass-1 image, e.g. fixed-function osgrt-render output.
+    FloatImage reflection;
+
+    /// Problems that make the image deviate from what GL would draw (SurfaceShader::warnings).
+    std::vector<std::string> warnings;
+};
+
+/// Ray traces `scene` as seen by `camera`, one primary ray per pixel centre, with at most
+/// `maxDepth` reflection bounces (docs/shading-model.md).
+ReferenceImages renderReference(const CollectedScene& scene, const ViewerCamera& camera,
+                                int maxDepth);
+
+} // namespace osgrt::reference
+
+#endif

@@ -1,0 +1,136 @@
+#include "TextureSampler.h"
+
+#include <osg/Texture2D>
+
+#include <algorithm>
+#include <cmath>
+
+namespace osgrt::reference
+{
+
+namespace
+{
+
+TexelFormat texelFormatOf(const osg::Image& image)
+{
+    switch (image.getPixelFormat())
+    {
+    case GL_ALPHA:
+        return TexelFormat::Alpha;
+    case GL_LUMINANCE:
+        return TexelFormat::Luminance;
+    case GL_LUMINANCE_ALPHA:
+        return TexelFormat::LuminanceAlpha;
+    case GL_RED:
+    case GL_RG:
+        return TexelFormat::Rgb;
+    default:
+        break;
+    }
+    return osg::Image::computeNumComponents(image.getPixelFormat()) >= 4 ? TexelFormat::Rgba
+                                                                         : TexelFormat::Rgb;
+}
+
+} // namespace
+
+TextureSampler::TextureSampler(const osg::Texture* texture)
+{
+    if (!texture) return;
+    const osg::Texture2D* texture2D = dynamic_cast<const osg::Texture2D*>(texture);
+    if (!texture2D)
+    {
+        _unsupportedReason = std::string(texture->className()) + " is not sampled (only Texture2D)";
+        return;
+    }
+    const osg::Image* image = texture2D->getImage();
+    if (!image || image->s() <= 0 || image->t() <= 0 || !image->data())
+    {
+        _unsupportedReason = "Texture2D \"" + texture->getName() + "\" has no image data";
+        return;
+    }
+    _image = image;
+    _format = texelFormatOf(*image);
+    _wrapS = texture->getWrap(osg::Texture::WRAP_S);
+    _wrapT = texture->getWrap(osg::Texture::WRAP_T);
+    _borderColour = texture->getBorderColor();
+}
+
+osg::Vec4d TextureSampler::texel(int i, int j) const
+{
+    if (i < 0 || j < 0) return _borderColour;
+    osg::Vec4d value(_image->getColor(unsigned(i), unsigned(j)));
+    // osg::Image::getColor fills missing components with 1; a GL RED or RG texel has 0 there.
+    if (_image->getPixelFormat() == GL_RED) value.set(value.x(), 0.0, 0.0, 1.0);
+    if (_image->getPixelFormat() == GL_RG) value.set(value.x(), value.y(), 0.0, 1.0);
+    return value;
+}
+
+double TextureSampler::wrapCoordinate(double s, osg::Texture::WrapMode wrap)
+{
+    switch (wrap)
+    {
+    case osg::Texture::REPEAT:
+        return s - std::floor(s);
+    case osg::Texture::MIRROR:
+    {
+        const double whole = std::floor(s);
+        const double fraction = s - whole;
+        return std::fmod(whole, 2.0) == 0.0 ? fraction : 1.0 - fraction;
+    }
+    case osg::Texture::CLAMP:
+        return std::clamp(s, 0.0, 1.0);
+    case osg::Texture::CLAMP_TO_EDGE:
+    case osg::Texture::CLAMP_TO_BORDER:
+        break;
+    }
+    return s;
+}
+
+int TextureSampler::wrapIndex(int i, int size, osg::Texture::WrapMode wrap)
+{
+    switch (wrap)
+    {
+    case osg::Texture::REPEAT:
+        return ((i % size) + size) % size;
+    case osg::Texture::CLAMP_TO_EDGE:
+    case osg::Texture::MIRROR:
+        return std::clamp(i, 0, size - 1);
+    case osg::Texture::CLAMP:
+    case osg::Texture::CLAMP_TO_BORDER:
+        break;
+    }
+    return i < 0 || i >= size ? -1 : i;
+}
+
+osg::Vec4d TextureSampler::sample(const osg::Vec2d& st) const
+{
+    const int width = _image->s(), height = _image->t();
+    const double u = wrapCoordinate(st.x(), _wrapS) * width - 0.5;
+    const double v = wrapCoordinate(st.y(), _wrapT) * height - 0.5;
+    const double i0 = std::floor(u), j0 = std::floor(v);
+    const double alpha = u - i0, beta = v - j0;
+
+    const int is[2] = {wrapIndex(int(i0), width, _wrapS), wrapIndex(int(i0) + 1, width, _wrapS)};
+    const int js[2] = {wrapIndex(int(j0), height, _wrapT), wrapIndex(int(j0) + 1, height, _wrapT)};
+    osg::Vec4d value = texel(is[0], js[0]) * ((1.0 - alpha) * (1.0 - beta)) +
+                       texel(is[1], js[0]) * (alpha * (1.0 - beta)) +
+                       texel(is[0], js[1]) * ((1.0 - alpha) * beta) +
+                       texel(is[1], js[1]) * (alpha * beta);
+
+    switch (_format)
+    {
+    case TexelFormat::Alpha:
+        value.set(0.0, 0.0, 0.0, value.w());
+        break;
+    case TexelFormat::Luminance:
+    case TexelFormat::Rgb:
+        value.w() = 1.0;
+        break;
+    case TexelFormat::LuminanceAlpha:
+    case TexelFormat::Rgba:
+        break;
+    }
+    return value;
+}
+
+} // namespace osgrt::reference

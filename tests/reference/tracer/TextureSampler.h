@@ -1,0 +1,74 @@
+#ifndef OSGRT_REFERENCE_TEXTURESAMPLER_H
+#define OSGRT_REFERENCE_TEXTURESAMPLER_H
+
+#include <osg/Image>
+#include <osg/Texture>
+#include <osg/Vec2d>
+#include <osg/Vec4d>
+
+#include <string>
+
+namespace osgrt::reference
+{
+
+/// Which of R, G, B, A a texture's base internal format holds, as the texture functions
+/// (TexEnvFunction.h) need to know it (GL 2.1 spec, 3.8.13). It is taken from the image's pixel
+/// format (OSG's default internal-format mode, USE_IMAGE_DATA_FORMAT, does the same); GL_RED and
+/// GL_RG count as RGB with the missing components 0.
+enum class TexelFormat
+{
+    Alpha,
+    Luminance,
+    LuminanceAlpha,
+    Rgb,
+    Rgba
+};
+
+/// Bilinear sampling of a 2-D texture's level-0 image with its wrap modes, as GL 2.1 spec
+/// 3.8.8 defines GL_LINEAR for a texture of width W and height H at (s, t):
+///   u = s W, v = t H,  i0 = floor(u - 1/2), j0 = floor(v - 1/2),  alpha = frac(u - 1/2),
+///   beta = frac(v - 1/2), i1 = i0 + 1, j1 = j0 + 1,
+///   tau = (1-alpha)(1-beta) T[i0,j0] + alpha(1-beta) T[i1,j0] + (1-alpha)beta T[i0,j1]
+///         + alpha beta T[i1,j1],
+/// with the wrap modes of 3.8.7 applied: REPEAT uses frac(s) and takes the indices mod W;
+/// CLAMP_TO_EDGE clamps the indices to [0, W-1]; MIRRORED_REPEAT first maps s to frac(s) or
+/// 1 - frac(s) for even or odd floor(s), then clamps to the edge; CLAMP clamps s to [0, 1] and
+/// CLAMP_TO_BORDER leaves it, and both take the border colour for indices outside [0, W-1].
+///
+/// Always bilinear and always level 0, whatever the texture's filters say: the shading model
+/// has no mipmaps (docs/shading-model.md explains the difference this makes). Image row j is
+/// texel row j (t grows with it): glTexImage2D's first row is t = 0, and OSG uploads osg::Image
+/// rows in memory order whatever the image's origin says.
+class TextureSampler
+{
+public:
+    /// `texture` may be null (no texture). Only osg::Texture2D with an image is sampled.
+    explicit TextureSampler(const osg::Texture* texture);
+
+    /// True when there is a texture this sampler can sample.
+    bool valid() const { return _image.valid(); }
+    /// Why an existing texture cannot be sampled (empty when valid or when there is none).
+    const std::string& unsupportedReason() const { return _unsupportedReason; }
+    TexelFormat format() const { return _format; }
+
+    /// Filtered RGBA at texture coordinate (s, t); components a format lacks read as GL's
+    /// defaults (colour 0 for Alpha, alpha 1 for colour-only formats).
+    osg::Vec4d sample(const osg::Vec2d& st) const;
+
+private:
+    osg::Vec4d texel(int i, int j) const;
+    /// Index of texel i along an axis of `size` texels under `wrap`, or -1 for "border".
+    static int wrapIndex(int i, int size, osg::Texture::WrapMode wrap);
+    static double wrapCoordinate(double s, osg::Texture::WrapMode wrap);
+
+    osg::ref_ptr<const osg::Image> _image;
+    std::string _unsupportedReason;
+    TexelFormat _format = TexelFormat::Rgba;
+    osg::Texture::WrapMode _wrapS = osg::Texture::REPEAT;
+    osg::Texture::WrapMode _wrapT = osg::Texture::REPEAT;
+    osg::Vec4d _borderColour;
+};
+
+} // namespace osgrt::reference
+
+#endif
