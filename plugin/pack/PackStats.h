@@ -1,0 +1,55 @@
+#ifndef OSGRT_PACK_PACKSTATS_H
+#define OSGRT_PACK_PACKSTATS_H
+
+#include <cstddef>
+#include <string>
+
+namespace osgrt
+{
+
+/// What packing stored, and how many bytes each block of shaders/scene_layout.glsl takes.
+/// Byte counts are the blocks' data; an empty block's one padding slot is not counted.
+struct PackStats
+{
+    unsigned int drawables = 0;
+    unsigned int triangles = 0;
+    unsigned int texturedTriangles = 0;
+    unsigned int coloredTriangles = 0;
+    unsigned int lights = 0;
+    /// Distinct materials stored, and drawables whose material an earlier drawable had already
+    /// stored (so drawables == materials + materialsMerged).
+    unsigned int materials = 0;
+    unsigned int materialsMerged = 0;
+    /// Texture directory entries stored, drawables that reused an entry, distinct images whose
+    /// texels are stored, and drawables whose texture could not be packed (drawn untextured).
+    unsigned int textures = 0;
+    unsigned int texturesShared = 0;
+    unsigned int textureImages = 0;
+    unsigned int texturesRejected = 0;
+    std::size_t texels = 0;
+
+    std::size_t lightBytes = 0;
+    std::size_t materialBytes = 0;
+    std::size_t drawableBytes = 0;
+    std::size_t textureDirectoryBytes = 0;
+    std::size_t positionBytes = 0;
+    std::size_t normalBytes = 0;
+    std::size_t texCoordBytes = 0;
+    std::size_t colorBytes = 0;
+    std::size_t texelBytes = 0;
+
+    /// Positions, normals, texcoords and colours: the bytes that grow with the triangle count.
+    std::size_t geometryBytes() const;
+    std::size_t totalBytes() const;
+    /// geometryBytes() / triangles (0 for a scene without triangles).
+    double geometryBytesPerTriangle() const;
+    /// totalBytes() / triangles, records and texels included (0 without triangles).
+    double totalBytesPerTriangle() const;
+
+    /// A multi-line report, one block per line with its bytes, for the plugin's stats option.
+    std::string report() const;
+};
+
+} // namespace osgrt
+
+#endif

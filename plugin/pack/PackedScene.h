@@ -1,0 +1,69 @@
+#ifndef OSGRT_PACK_PACKEDSCENE_H
+#define OSGRT_PACK_PACKEDSCENE_H
+
+#include "pack/PackStats.h"
+
+#include <osg/Image>
+#include <osg/TextureBuffer>
+#include <osg/Vec3d>
+#include <osg/ref_ptr>
+
+#include <cstddef>
+#include <vector>
+
+namespace osgrt
+{
+
+/// One buffer texture of the packed scene: an osg::Image one texel row long (the CPU copy the
+/// tests decode), and the osg::TextureBuffer that uploads it.
+struct PackedBuffer
+{
+    /// The sampler uniform that reads it (layout::uniform in SceneLayout.h).
+    const char* samplerName = "";
+    /// GL_RGBA32F_ARB or GL_RGBA8.
+    GLenum internalFormat = 0;
+    /// Slots of data; the image holds max(1, slotCount) texels (see the padding rule in
+    /// shaders/scene_layout.glsl).
+    std::size_t slotCount = 0;
+    osg::ref_ptr<osg::Image> image;
+    osg::ref_ptr<osg::TextureBuffer> texture;
+};
+
+/// The output of stage 2: the scene in the layout of shaders/scene_layout.glsl, ready to bind
+/// (PackedSceneBinding.h).
+struct PackedScene
+{
+    PackedBuffer sceneRecords;
+    PackedBuffer trianglePositions;
+    PackedBuffer triangleNormals;
+    PackedBuffer vertexTexCoords;
+    PackedBuffer vertexColors;
+    PackedBuffer textureTexels;
+
+    int lightCount = 0;
+    int materialCount = 0;
+    int drawableCount = 0;
+    int textureCount = 0;
+    int triangleCount = 0;
+    int materialRecordsStart = 0;
+    int drawableRecordsStart = 0;
+    int textureRecordsStart = 0;
+
+    /// The rebasing origin in double: packed positions are float(world - origin). A consumer
+    /// that needs more than the float uniform gives composes it into matrices in double.
+    osg::Vec3d origin;
+
+    /// Per collected drawable (same index): its material record and texture record (-1 when
+    /// untextured or its texture was rejected), for stages that need them on the CPU.
+    std::vector<int> drawableMaterial;
+    std::vector<int> drawableTexture;
+
+    PackStats stats;
+
+    /// The six buffers, in the order of the table in shaders/scene_layout.glsl.
+    std::vector<const PackedBuffer*> buffers() const;
+};
+
+} // namespace osgrt
+
+#endif

@@ -1,0 +1,37 @@
+#include "pack/PackedSceneBinding.h"
+
+#include "pack/SceneLayout.h"
+
+#include <osg/Uniform>
+
+namespace osgrt
+{
+
+void bindPackedScene(const PackedScene& packed, osg::StateSet& stateSet, unsigned int firstUnit)
+{
+    unsigned int unit = firstUnit;
+    for (const PackedBuffer* buffer : packed.buffers())
+    {
+        stateSet.setTextureAttributeAndModes(unit, buffer->texture.get(), osg::StateAttribute::ON);
+        stateSet.addUniform(new osg::Uniform(buffer->samplerName, int(unit)));
+        ++unit;
+    }
+
+    const struct
+    {
+        const char* name;
+        int value;
+    } counts[] = {{layout::uniform::lightCount, packed.lightCount},
+                  {layout::uniform::materialCount, packed.materialCount},
+                  {layout::uniform::drawableCount, packed.drawableCount},
+                  {layout::uniform::textureCount, packed.textureCount},
+                  {layout::uniform::triangleCount, packed.triangleCount},
+                  {layout::uniform::materialRecordsStart, packed.materialRecordsStart},
+                  {layout::uniform::drawableRecordsStart, packed.drawableRecordsStart},
+                  {layout::uniform::textureRecordsStart, packed.textureRecordsStart}};
+    for (const auto& count : counts)
+        stateSet.addUniform(new osg::Uniform(count.name, count.value));
+    stateSet.addUniform(new osg::Uniform(layout::uniform::sceneOrigin, osg::Vec3f(packed.origin)));
+}
+
+} // namespace osgrt

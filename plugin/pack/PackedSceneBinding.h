@@ -1,0 +1,27 @@
+#ifndef OSGRT_PACK_PACKEDSCENEBINDING_H
+#define OSGRT_PACK_PACKEDSCENEBINDING_H
+
+#include "pack/PackedScene.h"
+
+#include <osg/StateSet>
+
+namespace osgrt
+{
+
+/// Texture units bindPackedScene occupies: one per buffer texture, however many scene textures
+/// there are (their texels all live in osgrt_textureTexels).
+constexpr unsigned int packedSceneTextureUnits = 6;
+
+/// Makes `packed` readable by a program that includes shaders/scene_layout.glsl: binds its six
+/// buffer textures to units firstUnit .. firstUnit + 5 with
+/// setTextureAttributeAndModes(unit, textureBuffer, ON), in the order of PackedScene::buffers(),
+/// and adds the sampler uniforms (set to those units), the counts, the record starts and
+/// osgrt_sceneOrigin (layout::uniform in SceneLayout.h).
+///
+/// On stock OSG 3.6.5, ON makes OSG call glEnable(GL_TEXTURE_BUFFER), a GL_INVALID_ENUM per
+/// apply; the project's OSG fork (patch 0001) declares no mode for TextureBuffer.
+void bindPackedScene(const PackedScene& packed, osg::StateSet& stateSet, unsigned int firstUnit);
+
+} // namespace osgrt
+
+#endif

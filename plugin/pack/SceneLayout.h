@@ -1,0 +1,94 @@
+#ifndef OSGRT_PACK_SCENELAYOUT_H
+#define OSGRT_PACK_SCENELAYOUT_H
+
+// The C++ side of the packed scene layout. The layout itself (what every slot holds, in bytes
+// and vec4 slots) is documented once, in the comment block at the top of
+// shaders/scene_layout.glsl; these constants are the writer's copy of its numbers, and the test
+// pack.layout_constants_match_glsl compares them with the GLSL constants. Change both together.
+
+namespace osgrt
+{
+namespace layout
+{
+
+/// Bytes of one slot of an RGBA32F buffer (a vec4 of float32) and of the RGBA8 texel buffer.
+constexpr int floatSlotBytes = 16;
+constexpr int texelSlotBytes = 4;
+
+constexpr int lightSlots = 7;
+constexpr int materialSlots = 6;
+constexpr int drawableSlots = 4;
+constexpr int textureSlots = 3;
+/// Vertex positions, normals and colours: one slot per vertex, three per triangle.
+constexpr int slotsPerTriangle = 3;
+constexpr int texCoordsPerSlot = 2;
+
+/// Field slots within a light record.
+namespace light
+{
+constexpr int position = 0;
+constexpr int ambient = 1;
+constexpr int diffuse = 2;
+constexpr int specular = 3;
+constexpr int spotDirectionExponent = 4;
+constexpr int attenuationCutoff = 5;
+constexpr int flagsNumber = 6;
+constexpr int flagEyeRelative = 1;
+} // namespace light
+
+/// Field slots within a material record.
+namespace material
+{
+constexpr int ambient = 0;
+constexpr int diffuse = 1;
+constexpr int specular = 2;
+constexpr int emission = 3;
+constexpr int texEnvColor = 4;
+constexpr int shininessModes = 5;
+} // namespace material
+
+/// Field slots within a drawable record.
+namespace drawable
+{
+constexpr int ranges = 0;
+constexpr int attributes = 1;
+constexpr int bound = 2;
+constexpr int lightModelAmbient = 3;
+constexpr int flagLighting = 1;
+constexpr int flagTwoSided = 2;
+constexpr int flagNormalsGenerated = 4;
+constexpr int flagTexGen = 8;
+} // namespace drawable
+
+/// Field slots within a texture directory record.
+namespace texture
+{
+constexpr int extent = 0;
+constexpr int wrap = 1;
+constexpr int borderColor = 2;
+} // namespace texture
+
+/// Uniform names, as declared in shaders/scene_layout.glsl.
+namespace uniform
+{
+constexpr const char* sceneRecords = "osgrt_sceneRecords";
+constexpr const char* trianglePositions = "osgrt_trianglePositions";
+constexpr const char* triangleNormals = "osgrt_triangleNormals";
+constexpr const char* vertexTexCoords = "osgrt_vertexTexCoords";
+constexpr const char* vertexColors = "osgrt_vertexColors";
+constexpr const char* textureTexels = "osgrt_textureTexels";
+constexpr const char* lightCount = "osgrt_lightCount";
+constexpr const char* materialCount = "osgrt_materialCount";
+constexpr const char* drawableCount = "osgrt_drawableCount";
+constexpr const char* textureCount = "osgrt_textureCount";
+constexpr const char* triangleCount = "osgrt_triangleCount";
+constexpr const char* materialRecordsStart = "osgrt_materialRecordsStart";
+constexpr const char* drawableRecordsStart = "osgrt_drawableRecordsStart";
+constexpr const char* textureRecordsStart = "osgrt_textureRecordsStart";
+constexpr const char* sceneOrigin = "osgrt_sceneOrigin";
+} // namespace uniform
+
+} // namespace layout
+} // namespace osgrt
+
+#endif

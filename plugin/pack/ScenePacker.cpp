@@ -1,0 +1,117 @@
+#include "pack/ScenePacker.h"
+
+#include "pack/LayoutWriters.h"
+#include "pack/SceneLayout.h"
+#include "pack/ScenePlan.h"
+#include "pack/TextureBufferLimit.h"
+
+#include <osg/BufferObject>
+
+#include <algorithm>
+#include <cstring>
+
+namespace osgrt
+{
+
+namespace
+{
+
+/// An image one row of max(1, slots) zeroed texels, and the TextureBuffer that uploads it once
+/// (GL_STATIC_DRAW: the scene is packed once; TextureBuffer's own default is GL_STREAM_DRAW).
+PackedBuffer allocateBuffer(const TextureBufferRequirement& requirement, const char* sampler)
+{
+    PackedBuffer buffer;
+    buffer.samplerName = sampler;
+    buffer.slotCount = requirement.texels;
+    const bool bytes = requirement.bytesPerTexel == layout::texelSlotBytes;
+    buffer.internalFormat = bytes ? GLenum(GL_RGBA8) : GLenum(GL_RGBA32F_ARB);
+    buffer.image = new osg::Image;
+    buffer.image->allocateImage(int(std::max<std::size_t>(1, requirement.texels)), 1, 1, GL_RGBA,
+                                bytes ? GL_UNSIGNED_BYTE : GL_FLOAT);
+    buffer.image->setInternalTextureFormat(buffer.internalFormat);
+    std::memset(buffer.image->data(), 0, buffer.image->getTotalSizeInBytes());
+
+    osg::ref_ptr<osg::VertexBufferObject> bufferObject = new osg::VertexBufferObject;
+    bufferObject->setUsage(GL_STATIC_DRAW_ARB);
+    buffer.image->setBufferObject(bufferObject.get());
+
+    buffer.texture = new osg::TextureBuffer;
+    buffer.texture->setName(requirement.buffer);
+    buffer.texture->setImage(buffer.image.get());
+    buffer.texture->setInternalFormat(buffer.internalFormat);
+    buffer.texture->setTextureWidth(buffer.image->s());
+    return buffer;
+}
+
+void fillStats(const CollectedScene& scene, const ScenePlan& plan, PackStats& stats)
+{
+    stats.drawables = unsigned(scene.drawables.size());
+    stats.triangles = unsigned(plan.triangles);
+    stats.texturedTriangles = plan.texturedTriangles;
+    stats.coloredTriangles = plan.coloredTriangles;
+    stats.lights = unsigned(scene.lights.size());
+    stats.materials = unsigned(plan.materials.materials().size());
+    stats.materialsMerged = plan.materials.mergedCount();
+    stats.textures = unsigned(plan.textures.textures().size());
+    stats.texturesShared = plan.textures.sharedCount();
+    stats.textureImages = unsigned(plan.textures.images().size());
+    stats.texturesRejected = plan.texturesRejected;
+    stats.texels = plan.textures.texelCount();
+
+    const std::size_t slot = layout::floatSlotBytes;
+    stats.lightBytes = scene.lights.size() * layout::lightSlots * slot;
+    stats.materialBytes = plan.materials.materials().size() * layout::materialSlots * slot;
+    stats.drawableBytes = scene.drawables.size() * layout::drawableSlots * slot;
+    stats.textureDirectoryBytes = plan.textures.textures().size() * layout::textureSlots * slot;
+    stats.positionBytes = plan.triangles * layout::slotsPerTriangle * slot;
+    stats.normalBytes = plan.triangles * layout::slotsPerTriangle * slot;
+    // Two texcoords per slot: 8 bytes each (an odd count leaves half a slot unused).
+    stats.texCoordBytes = plan.texCoords * (slot / layout::texCoordsPerSlot);
+    stats.colorBytes = plan.colors * slot;
+    stats.texelBytes = plan.textures.texelCount() * layout::texelSlotBytes;
+}
+
+} // namespace
+
+bool packScene(const CollectedScene& scene, GLint maxTextureBufferTexels, PackedScene& packed,
+               std::string& error)
+{
+    const ScenePlan plan = planScene(scene);
+    const std::vector<TextureBufferRequirement> requirements = bufferRequirements(scene, plan);
+    if (!checkTextureBufferLimit(requirements, maxTextureBufferTexels, error)) return false;
+
+    PackedScene result;
+    PackedBuffer* buffers[] = {&result.sceneRecords,    &result.trianglePositions,
+                               &result.triangleNormals, &result.vertexTexCoords,
+                               &result.vertexColors,    &result.textureTexels};
+    for (std::size_t i = 0; i < requirements.size(); ++i)
+        *buffers[i] = allocateBuffer(requirements[i], packedBufferSamplers[i]);
+
+    float* records = reinterpret_cast<float*>(result.sceneRecords.image->data());
+    writeLights(scene, plan.origin, records);
+    writeMaterials(plan.materials, records + 4 * plan.materialRecordsStart);
+    writeDrawables(scene, plan, records + 4 * plan.drawableRecordsStart);
+    writeTextureDirectory(plan.textures, records + 4 * plan.textureRecordsStart);
+    writeVertices(scene, plan, result);
+    writeTexels(plan.textures, result.textureTexels);
+
+    result.lightCount = int(scene.lights.size());
+    result.materialCount = int(plan.materials.materials().size());
+    result.drawableCount = int(scene.drawables.size());
+    result.textureCount = int(plan.textures.textures().size());
+    result.triangleCount = int(plan.triangles);
+    result.materialRecordsStart = int(plan.materialRecordsStart);
+    result.drawableRecordsStart = int(plan.drawableRecordsStart);
+    result.textureRecordsStart = int(plan.textureRecordsStart);
+    result.origin = plan.origin;
+    for (const DrawablePlan& entry : plan.drawables)
+    {
+        result.drawableMaterial.push_back(entry.materialIndex);
+        result.drawableTexture.push_back(entry.textureIndex);
+    }
+    fillStats(scene, plan, result.stats);
+    packed = result;
+    return true;
+}
+
+} // namespace osgrt

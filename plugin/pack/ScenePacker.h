@@ -1,0 +1,33 @@
+#ifndef OSGRT_PACK_SCENEPACKER_H
+#define OSGRT_PACK_SCENEPACKER_H
+
+#include "collect/CollectedScene.h"
+#include "pack/PackedScene.h"
+
+#include <osg/GL>
+
+#include <string>
+
+namespace osgrt
+{
+
+/// Stage 2 of the pipeline: writes a CollectedScene into the buffer textures of
+/// shaders/scene_layout.glsl (the layout is documented there, once).
+///
+/// Every drawable is packed, reflective or not, in the collected order, since any of them can
+/// appear in a reflection. Materials are deduplicated (MaterialTable.h) and so are textures and
+/// their texels (TextureTable.h); a texture that cannot be packed is reported with OSG_WARN,
+/// once per texture, and its drawables are packed untextured (stats.texturesRejected).
+/// Positions are rebased on the centre of the box around all vertices (PackedScene::origin).
+///
+/// `maxTextureBufferTexels` is GL_MAX_TEXTURE_BUFFER_SIZE of the context that will render
+/// (MaxTextureBufferSizeQuery.h reads it at realize; guaranteedMaxTextureBufferSize is safe
+/// anywhere). Sizes are checked before anything is allocated: when a buffer would not fit,
+/// packing fails, `error` names the buffer, the texels needed and the maximum, and `packed` is
+/// left unchanged.
+bool packScene(const CollectedScene& scene, GLint maxTextureBufferTexels, PackedScene& packed,
+               std::string& error);
+
+} // namespace osgrt
+
+#endif

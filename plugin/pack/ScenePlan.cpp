@@ -1,0 +1,122 @@
+#include "pack/ScenePlan.h"
+
+#include "pack/SceneLayout.h"
+
+#include <osg/BoundingBox>
+#include <osg/Notify>
+
+#include <algorithm>
+#include <climits>
+#include <set>
+#include <string>
+
+namespace osgrt
+{
+
+namespace
+{
+
+/// Centre of the box around every vertex: it minimises the largest rebased coordinate.
+osg::Vec3d sceneOrigin(const CollectedScene& scene)
+{
+    osg::BoundingBoxd box;
+    for (const CollectedDrawable& drawable : scene.drawables)
+        for (const osg::Vec3d& position : drawable.positions)
+            box.expandBy(position);
+    return box.valid() ? box.center() : osg::Vec3d();
+}
+
+std::string drawableName(const CollectedDrawable& drawable, std::size_t index)
+{
+    return drawable.name.empty() ? "drawable #" + std::to_string(index)
+                                 : "drawable '" + drawable.name + "'";
+}
+
+} // namespace
+
+ScenePlan planScene(const CollectedScene& scene)
+{
+    ScenePlan plan;
+    plan.origin = sceneOrigin(scene);
+    std::set<const osg::Texture*> warned;
+    for (std::size_t d = 0; d < scene.drawables.size(); ++d)
+    {
+        const CollectedDrawable& drawable = scene.drawables[d];
+        DrawablePlan entry;
+        entry.firstTriangle = int(std::min(plan.triangles, std::size_t(INT_MAX)));
+        entry.materialIndex = plan.materials.add(drawable);
+        const std::size_t triangles = drawable.triangleCount();
+        if (drawable.texture.valid())
+        {
+            std::string reason;
+            entry.textureIndex = plan.textures.add(*drawable.texture, reason);
+            if (entry.textureIndex < 0)
+            {
+                ++plan.texturesRejected;
+                if (warned.insert(drawable.texture.get()).second)
+                    OSG_WARN << "osgRaytrace: " << drawableName(drawable, d)
+                             << " is packed untextured, as is every other drawable using its "
+                                "texture: "
+                             << reason << std::endl;
+            }
+        }
+        if (entry.textureIndex >= 0)
+        {
+            entry.texCoordOffset = int(std::min(plan.texCoords, std::size_t(INT_MAX)));
+            plan.texCoords += 3 * triangles;
+            plan.texturedTriangles += unsigned(triangles);
+        }
+        if (!drawable.colors.empty())
+        {
+            entry.colorOffset = int(std::min(plan.colors, std::size_t(INT_MAX)));
+            plan.colors += 3 * triangles;
+            plan.coloredTriangles += unsigned(triangles);
+        }
+        plan.triangles += triangles;
+        plan.drawables.push_back(entry);
+    }
+
+    plan.materialRecordsStart = scene.lights.size() * layout::lightSlots;
+    plan.drawableRecordsStart =
+        plan.materialRecordsStart + plan.materials.materials().size() * layout::materialSlots;
+    plan.textureRecordsStart =
+        plan.drawableRecordsStart + scene.drawables.size() * layout::drawableSlots;
+    plan.recordSlots =
+        plan.textureRecordsStart + plan.textures.textures().size() * layout::textureSlots;
+    return plan;
+}
+
+const char* const packedBufferSamplers[6] = {
+    layout::uniform::sceneRecords,    layout::uniform::trianglePositions,
+    layout::uniform::triangleNormals, layout::uniform::vertexTexCoords,
+    layout::uniform::vertexColors,    layout::uniform::textureTexels};
+
+std::vector<TextureBufferRequirement> bufferRequirements(const CollectedScene& scene,
+                                                         const ScenePlan& plan)
+{
+    const std::string triangles = std::to_string(plan.triangles) + " triangles";
+    return {
+        {packedBufferSamplers[0],
+         std::to_string(scene.lights.size()) + " lights, " +
+             std::to_string(plan.materials.materials().size()) + " materials, " +
+             std::to_string(scene.drawables.size()) + " drawables, " +
+             std::to_string(plan.textures.textures().size()) + " textures",
+         plan.recordSlots, layout::floatSlotBytes},
+        {packedBufferSamplers[1], "vertex positions of " + triangles,
+         plan.triangles * layout::slotsPerTriangle, layout::floatSlotBytes},
+        {packedBufferSamplers[2], "vertex normals of " + triangles,
+         plan.triangles * layout::slotsPerTriangle, layout::floatSlotBytes},
+        {packedBufferSamplers[3],
+         "texcoords of " + std::to_string(plan.texturedTriangles) + " textured triangles",
+         (plan.texCoords + layout::texCoordsPerSlot - 1) / layout::texCoordsPerSlot,
+         layout::floatSlotBytes},
+        {packedBufferSamplers[4],
+         "colours of " + std::to_string(plan.coloredTriangles) + " coloured triangles", plan.colors,
+         layout::floatSlotBytes},
+        {packedBufferSamplers[5],
+         "texels of " + std::to_string(plan.textures.images().size()) + " images",
+         plan.textures.texelCount(), layout::texelSlotBytes},
+    };
+}
+
+} // namespace osgrt

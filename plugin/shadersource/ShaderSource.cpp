@@ -1,0 +1,71 @@
+#include "shadersource/ShaderSource.h"
+
+#include "shadersource/EmbeddedShader.h"
+#include "shadersource/ShaderIncludes.h"
+
+#include <osg/Notify>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace osgrt
+{
+
+namespace
+{
+
+const std::string* embeddedText(const std::string& name)
+{
+    for (const EmbeddedShader& shader : embeddedShaders())
+        if (shader.name == name) return &shader.text;
+    return nullptr;
+}
+
+bool readFile(const std::string& path, std::string& text)
+{
+    std::ifstream in(path.c_str(), std::ios::binary);
+    if (!in) return false;
+    std::ostringstream content;
+    content << in.rdbuf();
+    if (in.bad()) return false;
+    text = content.str();
+    return true;
+}
+
+} // namespace
+
+std::string loadShaderSource(const std::string& name)
+{
+    const std::string* embedded = embeddedText(name);
+    const char* directory = std::getenv(shaderDirectoryVariable);
+    if (directory && *directory)
+    {
+        const std::string path = std::string(directory) + "/" + name;
+        std::string text;
+        if (readFile(path, text)) return text;
+        OSG_WARN << "osgRaytrace: " << shaderDirectoryVariable << " is set but '" << path
+                 << "' cannot be read; "
+                 << (embedded ? "using the copy embedded at build time" : "no embedded copy either")
+                 << std::endl;
+    }
+    if (embedded) return *embedded;
+    OSG_WARN << "osgRaytrace: no shader named '" << name << "' is embedded" << std::endl;
+    return std::string();
+}
+
+std::string loadShaderWithIncludes(const std::string& name)
+{
+    const std::string source = loadShaderSource(name);
+    if (source.empty()) return source;
+    std::string error;
+    std::string expanded = expandShaderIncludes(source, name, loadShaderSource, error);
+    if (!error.empty())
+    {
+        OSG_WARN << "osgRaytrace: " << error << std::endl;
+        return std::string();
+    }
+    return expanded;
+}
+
+} // namespace osgrt

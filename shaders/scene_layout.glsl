@@ -1,0 +1,438 @@
+// scene_layout.glsl: reads the scene that plugin/pack/ScenePacker.cpp writes into buffer
+// textures. Include it (osgrt::loadShaderWithIncludes expands `#include "scene_layout.glsl"`)
+// after a `#version 330` (or later) line: it needs texelFetch on samplerBuffer (GLSL 1.40) and
+// floatBitsToInt (GLSL 3.30).
+//
+// ============================================================================================
+// THE PACKED SCENE LAYOUT (the one place it is described; plugin/pack/SceneLayout.h holds the
+// same numbers for the C++ writer, and a layout change touches both files)
+// ============================================================================================
+//
+// Six buffer textures. A "slot" is one texel: 16 bytes (vec4 of float32) in the RGBA32F
+// buffers, 4 bytes in the RGBA8 one. "int" fields are 32-bit integers stored bit for bit in a
+// float (C++ memcpy, GLSL intBitsToFloat) and read with floatBitsToInt; small ints are
+// denormal floats and -1 is a NaN pattern, which texelFetch returns unchanged because a buffer
+// texture load does no arithmetic. Enums are GL's own values (GL_REPEAT = 0x2901, ...).
+//
+//   sampler                  format   contents (slot index -> value)
+//   osgrt_sceneRecords       RGBA32F  lights | materials | drawables | textures (records below)
+//   osgrt_trianglePositions  RGBA32F  3 slots per triangle: 3*t + v = vertex v of triangle t
+//   osgrt_triangleNormals    RGBA32F  3 slots per triangle: 3*t + v = unit normal, w = 0
+//   osgrt_vertexTexCoords    RGBA32F  2 texcoords per slot, textured drawables only
+//   osgrt_vertexColors       RGBA32F  1 colour per slot, drawables with vertex colours only
+//   osgrt_textureTexels      RGBA8    all texels of all scene textures, row after row
+//
+// An empty block is uploaded as one zero slot so that every buffer texture has storage; the
+// counts below say what is valid. Each buffer must fit GL_MAX_TEXTURE_BUFFER_SIZE texels
+// (134217728 on Mesa, at least 65536 anywhere); the packer refuses a scene that does not.
+//
+// Coordinates are REBASED: every world position (vertices, bounding-sphere centres, world
+// positional lights) is stored as float(p - osgrt_sceneOrigin), the subtraction done in double
+// on the CPU. osgrt_sceneOrigin is the centre of the box around all vertices, so a scene far
+// from the world origin (1e6 units away, where float steps are 0.0625) keeps the precision of
+// the same scene at the origin. A shader must bring its rays into this frame: ideally with a
+// matrix the CPU composes in double (PackedScene::origin holds the exact double value); the
+// vec3 uniform is the float rounding of it, exact only for moderate offsets.
+//
+// Triangles are unindexed and grouped by drawable: the triangles of drawable d are
+// firstTriangle .. firstTriangle + triangleCount - 1, in the order stage 1 collected them.
+//
+// --- osgrt_sceneRecords ---------------------------------------------------------------------
+// Record r of a kind starts at slot <kind>RecordsStart + r * <KIND>_SLOTS (lights start at 0).
+//
+// Light, 7 slots (112 bytes)                                          [OSGRT_LIGHT_SLOTS]
+//   +0  position.xyz, w      w = 1 positional (xyz rebased world point, or eye point when
+//                            eye-relative), w = 0 directional (xyz = unit vector to the light)
+//   +1  ambient.rgba
+//   +2  diffuse.rgba
+//   +3  specular.rgba
+//   +4  spotDirection.xyz (unit), spotExponent
+//   +5  constantAttenuation, linearAttenuation, quadraticAttenuation, spotCutoff (degrees,
+//       180 = not a spot light)
+//   +6  int flags (bit 0: eye-relative, i.e. position and spot direction are in eye coordinates:
+//       osgviewer's headlight and ABSOLUTE_RF lights), int GL light number, 0, 0
+//
+// Material, 6 slots (96 bytes); identical materials (all fields equal) are stored once
+//                                                                  [OSGRT_MATERIAL_SLOTS]
+//   +0  ambient.rgba   +1 diffuse.rgba   +2 specular.rgba   +3 emission.rgba  (front face)
+//   +4  texEnvColor.rgba (GL_TEXTURE_ENV_COLOR, used by GL_BLEND)
+//   +5  shininess, int colorMode (glColorMaterial mode: GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR,
+//       GL_EMISSION, GL_AMBIENT_AND_DIFFUSE; 0 = GL_COLOR_MATERIAL off), int texEnvMode
+//       (GL_MODULATE, GL_DECAL, GL_BLEND, GL_REPLACE, GL_ADD), 0
+//
+// Drawable, 4 slots (64 bytes), one per collected drawable, same index   [OSGRT_DRAWABLE_SLOTS]
+//   +0  int firstTriangle, int triangleCount, int materialIndex, int textureIndex (-1: none)
+//   +1  int texCoordOffset (index of the texcoord of vertex 0 of firstTriangle in
+//       osgrt_vertexTexCoords' texcoord numbering, -1: none), int colorOffset (slot of the colour
+//       of that vertex in osgrt_vertexColors, -1: none), int flags (OSGRT_DRAWABLE_* bits),
+//       reflectionCoefficient (0 = not reflective, up to 1)
+//   +2  boundCentre.xyz (rebased), boundRadius      (world bounding sphere)
+//   +3  lightModelAmbient.rgba (the drawable's effective osg::LightModel ambient)
+//   flags: bit 0 GL_LIGHTING on, bit 1 two-sided lighting, bit 2 normals generated flat,
+//          bit 3 a TexGen is active (the packed texcoords are the array's, not the generated)
+//
+// Texture, 3 slots (48 bytes), one per distinct (image, wrap, filter, border) [OSGRT_TEXTURE_SLOTS]
+//   +0  int texelOffset (first texel in osgrt_textureTexels), int width, int height,
+//       int magFilter (GL_NEAREST or GL_LINEAR: the texture's magnification filter; no mipmaps are
+//       packed, so minified lookups alias)
+//   +1  int wrapS, int wrapT (GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP_TO_EDGE,
+//       GL_CLAMP_TO_BORDER, GL_CLAMP), 0, 0
+//   +2  borderColor.rgba (read only for the two border modes)
+//   Texel (s, t) of texture k is osgrt_textureTexels[texelOffset + t * width + s]; row t = 0 is
+//   the first row of the osg::Image, which is what GL samples at t = 0. Texels sharing one
+//   osg::Image are stored once even when two directory entries (different wrap/filter) use them.
+//
+// --- osgrt_trianglePositions ----------------------------------------------------------------
+//   slot 3*t + v: rebased position of vertex v (0, 1, 2) of triangle t, counter-clockwise about
+//   the front face; w of vertex 0 = int index of the triangle's drawable, w of vertices 1 and 2
+//   = 0. 48 bytes per triangle.
+//
+// --- osgrt_triangleNormals ------------------------------------------------------------------
+//   slot 3*t + v: unit world normal of vertex v of triangle t, w = 0. 48 bytes per triangle.
+//
+// --- osgrt_vertexTexCoords ------------------------------------------------------------------
+//   Texcoord j (a running number over the vertices of textured drawables only) is in slot j / 2,
+//   .xy when j is even and .zw when j is odd. Vertex v of triangle t of drawable d has
+//   j = d.texCoordOffset + 3 * (t - d.firstTriangle) + v.
+//   Why two per slot: 24 bytes per textured triangle, and a triangle's three texcoords always
+//   lie in exactly 2 slots (2 fetches: fetchTriangleTexCoords), where one per slot costs 48
+//   bytes and 3 fetches. The price is one select on j's parity.
+//
+// --- osgrt_vertexColors ---------------------------------------------------------------------
+//   slot d.colorOffset + 3 * (t - d.firstTriangle) + v: colour of vertex v of triangle t of
+//   drawable d (drawables whose geometry binds a colour array only). 48 bytes per triangle.
+//
+// --- osgrt_textureTexels (RGBA8, read as normalised floats) -----------------------------------
+//   Every image converted to RGBA the way GL expands unsized formats: LUMINANCE L -> (L,L,L,1),
+//   LUMINANCE_ALPHA -> (L,L,L,A), ALPHA -> (0,0,0,A), RED -> (R,0,0,1), RG -> (R,G,0,1),
+//   RGB/BGR -> (R,G,B,1). 4 bytes per texel.
+//
+// Bytes per triangle: 96 untextured, 120 textured, +48 with vertex colours; plus 64 per
+// drawable, 96 per distinct material, 112 per light, 48 + 4 * width * height per texture.
+// ============================================================================================
+
+// Record sizes and field slots (must equal plugin/pack/SceneLayout.h; the test
+// pack.layout_constants_match_glsl compares them).
+const int OSGRT_LIGHT_SLOTS = 7;
+const int OSGRT_MATERIAL_SLOTS = 6;
+const int OSGRT_DRAWABLE_SLOTS = 4;
+const int OSGRT_TEXTURE_SLOTS = 3;
+const int OSGRT_SLOTS_PER_TRIANGLE = 3;
+const int OSGRT_TEXCOORDS_PER_SLOT = 2;
+
+const int OSGRT_LIGHT_FLAG_EYE_RELATIVE = 1;
+const int OSGRT_DRAWABLE_FLAG_LIGHTING = 1;
+const int OSGRT_DRAWABLE_FLAG_TWO_SIDED = 2;
+const int OSGRT_DRAWABLE_FLAG_NORMALS_GENERATED = 4;
+const int OSGRT_DRAWABLE_FLAG_TEXGEN = 8;
+
+// GL enum values the records use (GLSL has no GL headers).
+const int OSGRT_GL_NEAREST = 0x2600;
+const int OSGRT_GL_LINEAR = 0x2601;
+const int OSGRT_GL_CLAMP = 0x2900;
+const int OSGRT_GL_REPEAT = 0x2901;
+const int OSGRT_GL_CLAMP_TO_BORDER = 0x812D;
+const int OSGRT_GL_CLAMP_TO_EDGE = 0x812F;
+const int OSGRT_GL_MIRRORED_REPEAT = 0x8370;
+const int OSGRT_GL_AMBIENT = 0x1200;
+const int OSGRT_GL_DIFFUSE = 0x1201;
+const int OSGRT_GL_SPECULAR = 0x1202;
+const int OSGRT_GL_EMISSION = 0x1600;
+const int OSGRT_GL_AMBIENT_AND_DIFFUSE = 0x1602;
+const int OSGRT_GL_MODULATE = 0x2100;
+const int OSGRT_GL_DECAL = 0x2101;
+const int OSGRT_GL_BLEND = 0x0BE2;
+const int OSGRT_GL_REPLACE = 0x1E01;
+const int OSGRT_GL_ADD = 0x0104;
+
+uniform samplerBuffer osgrt_sceneRecords;
+uniform samplerBuffer osgrt_trianglePositions;
+uniform samplerBuffer osgrt_triangleNormals;
+uniform samplerBuffer osgrt_vertexTexCoords;
+uniform samplerBuffer osgrt_vertexColors;
+uniform samplerBuffer osgrt_textureTexels;
+
+uniform int osgrt_lightCount;
+uniform int osgrt_materialCount;
+uniform int osgrt_drawableCount;
+uniform int osgrt_textureCount;
+uniform int osgrt_triangleCount;
+uniform int osgrt_materialRecordsStart;
+uniform int osgrt_drawableRecordsStart;
+uniform int osgrt_textureRecordsStart;
+/// Float rounding of the rebasing origin (see "Coordinates are REBASED" above).
+uniform vec3 osgrt_sceneOrigin;
+
+struct SceneLight
+{
+    vec4 position;
+    vec4 ambient;
+    vec4 diffuse;
+    vec4 specular;
+    vec3 spotDirection;
+    float spotExponent;
+    float constantAttenuation;
+    float linearAttenuation;
+    float quadraticAttenuation;
+    float spotCutoff;
+    bool eyeRelative;
+    int lightNumber;
+};
+
+struct SceneMaterial
+{
+    vec4 ambient;
+    vec4 diffuse;
+    vec4 specular;
+    vec4 emission;
+    vec4 texEnvColor;
+    float shininess;
+    int colorMode;
+    int texEnvMode;
+};
+
+struct SceneDrawable
+{
+    int firstTriangle;
+    int triangleCount;
+    int materialIndex;
+    int textureIndex;
+    int texCoordOffset;
+    int colorOffset;
+    int flags;
+    float reflectionCoefficient;
+    vec3 boundCentre;
+    float boundRadius;
+    vec4 lightModelAmbient;
+};
+
+struct SceneTriangle
+{
+    vec3 position0;
+    vec3 position1;
+    vec3 position2;
+    int drawableIndex;
+};
+
+struct SceneTexture
+{
+    int texelOffset;
+    int width;
+    int height;
+    int magFilter;
+    int wrapS;
+    int wrapT;
+};
+
+vec4 osgrt_record(int slot)
+{
+    return texelFetch(osgrt_sceneRecords, slot);
+}
+
+SceneLight fetchLight(int index)
+{
+    int base = index * OSGRT_LIGHT_SLOTS;
+    vec4 spot = osgrt_record(base + 4);
+    vec4 attenuation = osgrt_record(base + 5);
+    ivec4 flags = floatBitsToInt(osgrt_record(base + 6));
+    SceneLight light;
+    light.position = osgrt_record(base + 0);
+    light.ambient = osgrt_record(base + 1);
+    light.diffuse = osgrt_record(base + 2);
+    light.specular = osgrt_record(base + 3);
+    light.spotDirection = spot.xyz;
+    light.spotExponent = spot.w;
+    light.constantAttenuation = attenuation.x;
+    light.linearAttenuation = attenuation.y;
+    light.quadraticAttenuation = attenuation.z;
+    light.spotCutoff = attenuation.w;
+    light.eyeRelative = (flags.x & OSGRT_LIGHT_FLAG_EYE_RELATIVE) != 0;
+    light.lightNumber = flags.y;
+    return light;
+}
+
+SceneMaterial fetchMaterial(int index)
+{
+    int base = osgrt_materialRecordsStart + index * OSGRT_MATERIAL_SLOTS;
+    vec4 last = osgrt_record(base + 5);
+    SceneMaterial material;
+    material.ambient = osgrt_record(base + 0);
+    material.diffuse = osgrt_record(base + 1);
+    material.specular = osgrt_record(base + 2);
+    material.emission = osgrt_record(base + 3);
+    material.texEnvColor = osgrt_record(base + 4);
+    material.shininess = last.x;
+    material.colorMode = floatBitsToInt(last.y);
+    material.texEnvMode = floatBitsToInt(last.z);
+    return material;
+}
+
+SceneDrawable fetchDrawable(int index)
+{
+    int base = osgrt_drawableRecordsStart + index * OSGRT_DRAWABLE_SLOTS;
+    ivec4 ranges = floatBitsToInt(osgrt_record(base + 0));
+    vec4 attributes = osgrt_record(base + 1);
+    vec4 bound = osgrt_record(base + 2);
+    SceneDrawable drawable;
+    drawable.firstTriangle = ranges.x;
+    drawable.triangleCount = ranges.y;
+    drawable.materialIndex = ranges.z;
+    drawable.textureIndex = ranges.w;
+    drawable.texCoordOffset = floatBitsToInt(attributes.x);
+    drawable.colorOffset = floatBitsToInt(attributes.y);
+    drawable.flags = floatBitsToInt(attributes.z);
+    drawable.reflectionCoefficient = attributes.w;
+    drawable.boundCentre = bound.xyz;
+    drawable.boundRadius = bound.w;
+    drawable.lightModelAmbient = osgrt_record(base + 3);
+    return drawable;
+}
+
+SceneTriangle fetchTriangle(int index)
+{
+    int base = index * OSGRT_SLOTS_PER_TRIANGLE;
+    vec4 vertex0 = texelFetch(osgrt_trianglePositions, base);
+    SceneTriangle triangle;
+    triangle.position0 = vertex0.xyz;
+    triangle.position1 = texelFetch(osgrt_trianglePositions, base + 1).xyz;
+    triangle.position2 = texelFetch(osgrt_trianglePositions, base + 2).xyz;
+    triangle.drawableIndex = floatBitsToInt(vertex0.w);
+    return triangle;
+}
+
+/// Unit normal of vertex `vertex` (0..2) of triangle `triangle`.
+vec3 fetchVertexNormal(int triangle, int vertex)
+{
+    return texelFetch(osgrt_triangleNormals, triangle * OSGRT_SLOTS_PER_TRIANGLE + vertex).xyz;
+}
+
+/// Texcoord of a vertex of `triangle`, which must belong to the textured `drawable`.
+vec2 fetchTexCoord(SceneDrawable drawable, int triangle, int vertex)
+{
+    int j = drawable.texCoordOffset + OSGRT_SLOTS_PER_TRIANGLE * (triangle - drawable.firstTriangle) +
+            vertex;
+    vec4 pair = texelFetch(osgrt_vertexTexCoords, j / OSGRT_TEXCOORDS_PER_SLOT);
+    return (j % OSGRT_TEXCOORDS_PER_SLOT) == 0 ? pair.xy : pair.zw;
+}
+
+/// The three texcoords of `triangle` (of the textured `drawable`) in two fetches: they always
+/// span exactly two slots.
+void fetchTriangleTexCoords(SceneDrawable drawable, int triangle, out vec2 texCoord0,
+                            out vec2 texCoord1, out vec2 texCoord2)
+{
+    int j = drawable.texCoordOffset + OSGRT_SLOTS_PER_TRIANGLE * (triangle - drawable.firstTriangle);
+    vec4 first = texelFetch(osgrt_vertexTexCoords, j / OSGRT_TEXCOORDS_PER_SLOT);
+    vec4 second = texelFetch(osgrt_vertexTexCoords, j / OSGRT_TEXCOORDS_PER_SLOT + 1);
+    bool even = (j % OSGRT_TEXCOORDS_PER_SLOT) == 0;
+    texCoord0 = even ? first.xy : first.zw;
+    texCoord1 = even ? first.zw : second.xy;
+    texCoord2 = even ? second.xy : second.zw;
+}
+
+/// Colour of a vertex of `triangle`, which must belong to `drawable` with colorOffset >= 0.
+vec4 fetchVertexColor(SceneDrawable drawable, int triangle, int vertex)
+{
+    return texelFetch(osgrt_vertexColors, drawable.colorOffset +
+                                              OSGRT_SLOTS_PER_TRIANGLE *
+                                                  (triangle - drawable.firstTriangle) +
+                                              vertex);
+}
+
+SceneTexture fetchTexture(int index)
+{
+    int base = osgrt_textureRecordsStart + index * OSGRT_TEXTURE_SLOTS;
+    ivec4 extent = floatBitsToInt(osgrt_record(base + 0));
+    ivec4 wrap = floatBitsToInt(osgrt_record(base + 1));
+    SceneTexture texture;
+    texture.texelOffset = extent.x;
+    texture.width = extent.y;
+    texture.height = extent.z;
+    texture.magFilter = extent.w;
+    texture.wrapS = wrap.x;
+    texture.wrapT = wrap.y;
+    return texture;
+}
+
+vec4 fetchTextureBorderColor(int index)
+{
+    return osgrt_record(osgrt_textureRecordsStart + index * OSGRT_TEXTURE_SLOTS + 2);
+}
+
+/// i modulo size in 0..size-1 for any sign of i (GLSL leaves % undefined for negatives).
+int osgrt_positiveModulo(int i, int size)
+{
+    int m = i - size * int(floor(float(i) / float(size)));
+    if (m < 0) m += size;
+    if (m >= size) m -= size;
+    return m;
+}
+
+/// GL's wrap of an integer texel coordinate (GL 4.6 compatibility spec, table 8.20); returns
+/// -1 where the texel is the border colour.
+int osgrt_wrapTexelCoordinate(int i, int size, int wrap)
+{
+    if (wrap == OSGRT_GL_REPEAT) return osgrt_positiveModulo(i, size);
+    if (wrap == OSGRT_GL_MIRRORED_REPEAT)
+    {
+        // (size - 1) - mirror((i mod 2 size) - size), mirror(a) = a >= 0 ? a : -(1 + a).
+        int a = osgrt_positiveModulo(i, 2 * size) - size;
+        return (size - 1) - (a >= 0 ? a : -(1 + a));
+    }
+    if (wrap == OSGRT_GL_CLAMP_TO_EDGE) return clamp(i, 0, size - 1);
+    // GL_CLAMP_TO_BORDER, and GL_CLAMP after its coordinate clamp to [0, 1].
+    return (i < 0 || i >= size) ? -1 : i;
+}
+
+vec4 osgrt_texel(SceneTexture texture, int s, int t, vec4 border)
+{
+    if (s < 0 || t < 0) return border;
+    return texelFetch(osgrt_textureTexels, texture.texelOffset + t * texture.width + s);
+}
+
+bool osgrt_usesBorder(int wrap)
+{
+    return wrap == OSGRT_GL_CLAMP || wrap == OSGRT_GL_CLAMP_TO_BORDER;
+}
+
+/// Samples scene texture `index` at `uv` the way GL samples its level 0 with the texture's wrap
+/// modes and magnification filter (nearest or bilinear), from texelFetch on the packed texels.
+/// index must be a valid texture index (a drawable's textureIndex >= 0).
+vec4 sampleSceneTexture(int index, vec2 uv)
+{
+    SceneTexture texture = fetchTexture(index);
+    vec4 border = vec4(0.0);
+    if (osgrt_usesBorder(texture.wrapS) || osgrt_usesBorder(texture.wrapT))
+        border = fetchTextureBorderColor(index);
+
+    // GL_CLAMP clamps the coordinate itself; bilinear weights then reach the border colour
+    // within half a texel of the edge, as GL 2.1 specifies.
+    if (texture.wrapS == OSGRT_GL_CLAMP) uv.x = clamp(uv.x, 0.0, 1.0);
+    if (texture.wrapT == OSGRT_GL_CLAMP) uv.y = clamp(uv.y, 0.0, 1.0);
+    vec2 size = vec2(texture.width, texture.height);
+    vec2 texelCoord = uv * size;
+
+    if (texture.magFilter == OSGRT_GL_NEAREST)
+    {
+        ivec2 i = ivec2(floor(texelCoord));
+        // With GL_CLAMP, u = 1 gives i = size; GL takes the last texel there, not the border.
+        if (texture.wrapS == OSGRT_GL_CLAMP) i.x = min(i.x, texture.width - 1);
+        if (texture.wrapT == OSGRT_GL_CLAMP) i.y = min(i.y, texture.height - 1);
+        int s = osgrt_wrapTexelCoordinate(i.x, texture.width, texture.wrapS);
+        int t = osgrt_wrapTexelCoordinate(i.y, texture.height, texture.wrapT);
+        return osgrt_texel(texture, s, t, border);
+    }
+
+    vec2 shifted = texelCoord - 0.5;
+    vec2 corner = floor(shifted);
+    vec2 weight = shifted - corner;
+    ivec2 i0 = ivec2(corner);
+    int s0 = osgrt_wrapTexelCoordinate(i0.x, texture.width, texture.wrapS);
+    int s1 = osgrt_wrapTexelCoordinate(i0.x + 1, texture.width, texture.wrapS);
+    int t0 = osgrt_wrapTexelCoordinate(i0.y, texture.height, texture.wrapT);
+    int t1 = osgrt_wrapTexelCoordinate(i0.y + 1, texture.height, texture.wrapT);
+    vec4 bottom = mix(osgrt_texel(texture, s0, t0, border), osgrt_texel(texture, s1, t0, border),
+                      weight.x);
+    vec4 top = mix(osgrt_texel(texture, s0, t1, border), osgrt_texel(texture, s1, t1, border),
+                   weight.x);
+    return mix(bottom, top, weight.y);
+}

@@ -1,0 +1,52 @@
+# Tests of stage 2 ("pack") and of the GLSL that reads its layout (label `pack`).
+
+add_library(osgrt_pack_test_support STATIC
+  PackTestScene.cpp
+  SceneLayoutDecoder.cpp
+  TextureSamplingReference.cpp)
+# The generic CHECK macros live with the collect tests.
+target_include_directories(osgrt_pack_test_support PUBLIC
+  "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/tests/collect")
+target_link_libraries(osgrt_pack_test_support PUBLIC osgRaytrace::pack osgRaytrace::shadersource)
+
+# CPU tests: pack a hand-built CollectedScene, check what the buffers hold.
+set(pack_tests
+  packed_scene_decodes_to_collected_values
+  untextured_drawables_upload_no_texcoords
+  identical_materials_stored_once
+  shared_texture_stored_once
+  many_textures_all_addressable
+  texture_buffer_limit_fails_with_sizes
+  far_from_origin_keeps_float_precision
+  images_convert_to_rgba8_or_are_rejected
+  pack_stats_count_bytes_per_block
+  layout_constants_match_glsl
+  shader_sources_embedded_overridable_and_included)
+
+foreach(test IN LISTS pack_tests)
+  add_executable(pack_${test} ${test}.cpp)
+  target_link_libraries(pack_${test} PRIVATE osgrt_pack_test_support)
+  osgrt_add_test(NAME pack.${test} COMMAND pack_${test} LABELS pack TIMEOUT 120)
+endforeach()
+
+# The shader embedding itself, on a file made to break naive embeddings.
+set(tricky_file "${CMAKE_CURRENT_SOURCE_DIR}/data/embedding/raw_string_terminators.glsl")
+set(tricky_source "${CMAKE_CURRENT_BINARY_DIR}/TrickyEmbeddedShaders.cpp")
+osgrt_embed_shaders(OUTPUT "${tricky_source}" FUNCTION trickyEmbeddedShaders FILES "${tricky_file}")
+add_executable(pack_embedded_text_survives_raw_string_terminators
+  embedded_text_survives_raw_string_terminators.cpp "${tricky_source}")
+target_link_libraries(pack_embedded_text_survives_raw_string_terminators PRIVATE
+  osgrt_pack_test_support)
+osgrt_add_test(NAME pack.embedded_text_survives_raw_string_terminators
+  COMMAND pack_embedded_text_survives_raw_string_terminators "${tricky_file}"
+  LABELS pack)
+
+# The GLSL reader against the C++ writer, through OSMesa. Zero GL errors needs the fork.
+add_executable(pack_glsl_layout_reader_matches_packer glsl_layout_reader_matches_packer.cpp)
+# osgRaytrace::headless first: it must bring libOSMesa before OSG (headless/CMakeLists.txt).
+target_link_libraries(pack_glsl_layout_reader_matches_packer PRIVATE
+  osgRaytrace::headless osgrt_pack_test_support)
+osgrt_add_test(NAME pack.glsl_layout_reader_matches_packer NEEDS_FORK
+  COMMAND pack_glsl_layout_reader_matches_packer
+          "${CMAKE_CURRENT_SOURCE_DIR}/data/read_packed_scene.frag"
+  LABELS pack gl TIMEOUT 120)

@@ -1,0 +1,160 @@
+#include "SceneLayoutDecoder.h"
+
+#include <cstring>
+
+namespace osgrt_test
+{
+
+namespace
+{
+
+const float* slotOf(const osgrt::PackedBuffer& buffer, int slot)
+{
+    return reinterpret_cast<const float*>(buffer.image->data()) + 4 * slot;
+}
+
+osg::Vec4 vec4Of(const float* f)
+{
+    return osg::Vec4(f[0], f[1], f[2], f[3]);
+}
+
+} // namespace
+
+std::int32_t SceneLayoutDecoder::bits(float value)
+{
+    std::int32_t result;
+    std::memcpy(&result, &value, sizeof(result));
+    return result;
+}
+
+const float* SceneLayoutDecoder::recordSlot(int slot) const
+{
+    return slotOf(_packed.sceneRecords, slot);
+}
+
+osg::Vec4 SceneLayoutDecoder::recordVec4(int slot) const
+{
+    return vec4Of(recordSlot(slot));
+}
+
+// Light: 7 slots from slot 0.
+DecodedLight SceneLayoutDecoder::light(int index) const
+{
+    const int base = 7 * index;
+    DecodedLight light;
+    light.position = recordVec4(base + 0);
+    light.ambient = recordVec4(base + 1);
+    light.diffuse = recordVec4(base + 2);
+    light.specular = recordVec4(base + 3);
+    const float* spot = recordSlot(base + 4);
+    light.spotDirection.set(spot[0], spot[1], spot[2]);
+    light.spotExponent = spot[3];
+    const float* attenuation = recordSlot(base + 5);
+    light.constantAttenuation = attenuation[0];
+    light.linearAttenuation = attenuation[1];
+    light.quadraticAttenuation = attenuation[2];
+    light.spotCutoff = attenuation[3];
+    const float* flags = recordSlot(base + 6);
+    light.flags = bits(flags[0]);
+    light.lightNumber = bits(flags[1]);
+    return light;
+}
+
+// Material: 6 slots from osgrt_materialRecordsStart.
+DecodedMaterial SceneLayoutDecoder::material(int index) const
+{
+    const int base = _packed.materialRecordsStart + 6 * index;
+    DecodedMaterial material;
+    material.ambient = recordVec4(base + 0);
+    material.diffuse = recordVec4(base + 1);
+    material.specular = recordVec4(base + 2);
+    material.emission = recordVec4(base + 3);
+    material.texEnvColor = recordVec4(base + 4);
+    const float* last = recordSlot(base + 5);
+    material.shininess = last[0];
+    material.colorMode = bits(last[1]);
+    material.texEnvMode = bits(last[2]);
+    return material;
+}
+
+// Drawable: 4 slots from osgrt_drawableRecordsStart.
+DecodedDrawable SceneLayoutDecoder::drawable(int index) const
+{
+    const int base = _packed.drawableRecordsStart + 4 * index;
+    DecodedDrawable drawable;
+    const float* ranges = recordSlot(base + 0);
+    drawable.firstTriangle = bits(ranges[0]);
+    drawable.triangleCount = bits(ranges[1]);
+    drawable.materialIndex = bits(ranges[2]);
+    drawable.textureIndex = bits(ranges[3]);
+    const float* attributes = recordSlot(base + 1);
+    drawable.texCoordOffset = bits(attributes[0]);
+    drawable.colorOffset = bits(attributes[1]);
+    drawable.flags = bits(attributes[2]);
+    drawable.reflectionCoefficient = attributes[3];
+    const float* bound = recordSlot(base + 2);
+    drawable.boundCentre.set(bound[0], bound[1], bound[2]);
+    drawable.boundRadius = bound[3];
+    drawable.lightModelAmbient = recordVec4(base + 3);
+    return drawable;
+}
+
+// Texture: 3 slots from osgrt_textureRecordsStart.
+DecodedTexture SceneLayoutDecoder::texture(int index) const
+{
+    const int base = _packed.textureRecordsStart + 3 * index;
+    DecodedTexture texture;
+    const float* extent = recordSlot(base + 0);
+    texture.texelOffset = bits(extent[0]);
+    texture.width = bits(extent[1]);
+    texture.height = bits(extent[2]);
+    texture.filter = bits(extent[3]);
+    const float* wrap = recordSlot(base + 1);
+    texture.wrapS = bits(wrap[0]);
+    texture.wrapT = bits(wrap[1]);
+    texture.borderColor = recordVec4(base + 2);
+    return texture;
+}
+
+// Positions and normals: slot 3 t + v.
+osg::Vec3 SceneLayoutDecoder::position(int triangle, int vertex) const
+{
+    const float* f = slotOf(_packed.trianglePositions, 3 * triangle + vertex);
+    return osg::Vec3(f[0], f[1], f[2]);
+}
+
+std::int32_t SceneLayoutDecoder::positionW(int triangle, int vertex) const
+{
+    return bits(slotOf(_packed.trianglePositions, 3 * triangle + vertex)[3]);
+}
+
+osg::Vec4 SceneLayoutDecoder::normal(int triangle, int vertex) const
+{
+    return vec4Of(slotOf(_packed.triangleNormals, 3 * triangle + vertex));
+}
+
+// Texcoord j = texCoordOffset + 3 (t - firstTriangle) + v: slot j / 2, .xy or .zw.
+osg::Vec2 SceneLayoutDecoder::texCoord(const DecodedDrawable& drawable, int triangle,
+                                       int vertex) const
+{
+    const int j = drawable.texCoordOffset + 3 * (triangle - drawable.firstTriangle) + vertex;
+    const float* pair = slotOf(_packed.vertexTexCoords, j / 2);
+    return j % 2 == 0 ? osg::Vec2(pair[0], pair[1]) : osg::Vec2(pair[2], pair[3]);
+}
+
+osg::Vec4 SceneLayoutDecoder::color(const DecodedDrawable& drawable, int triangle, int vertex) const
+{
+    return vec4Of(slotOf(_packed.vertexColors,
+                         drawable.colorOffset + 3 * (triangle - drawable.firstTriangle) + vertex));
+}
+
+// Texel (s, t) at texelOffset + t * width + s, 4 bytes each.
+std::array<unsigned char, 4> SceneLayoutDecoder::texel(const DecodedTexture& texture, int s,
+                                                       int t) const
+{
+    const unsigned char* p =
+        _packed.textureTexels.image->data() + 4 * (texture.texelOffset + t * texture.width + s);
+    return {p[0], p[1], p[2], p[3]};
+}
+
+} // namespace osgrt_test

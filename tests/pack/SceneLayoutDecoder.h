@@ -1,0 +1,83 @@
+#ifndef OSGRT_TESTS_PACK_SCENELAYOUTDECODER_H
+#define OSGRT_TESTS_PACK_SCENELAYOUTDECODER_H
+
+// A CPU reader of the packed scene, written from the layout documented at the top of
+// shaders/scene_layout.glsl with the slot numbers spelled out here, and reading the buffers'
+// osg::Image bytes directly. It deliberately uses none of plugin/pack's constants or helpers,
+// so a test that decodes what the packer wrote checks the writer against the document.
+
+#include <pack/PackedScene.h>
+
+#include <osg/Vec2>
+#include <osg/Vec3>
+#include <osg/Vec4>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace osgrt_test
+{
+
+struct DecodedLight
+{
+    osg::Vec4 position, ambient, diffuse, specular;
+    osg::Vec3 spotDirection;
+    float spotExponent, constantAttenuation, linearAttenuation, quadraticAttenuation, spotCutoff;
+    std::int32_t flags, lightNumber;
+};
+
+struct DecodedMaterial
+{
+    osg::Vec4 ambient, diffuse, specular, emission, texEnvColor;
+    float shininess;
+    std::int32_t colorMode, texEnvMode;
+};
+
+struct DecodedDrawable
+{
+    std::int32_t firstTriangle, triangleCount, materialIndex, textureIndex;
+    std::int32_t texCoordOffset, colorOffset, flags;
+    float reflectionCoefficient;
+    osg::Vec3 boundCentre;
+    float boundRadius;
+    osg::Vec4 lightModelAmbient;
+};
+
+struct DecodedTexture
+{
+    std::int32_t texelOffset, width, height, filter, wrapS, wrapT;
+    osg::Vec4 borderColor;
+};
+
+class SceneLayoutDecoder
+{
+public:
+    explicit SceneLayoutDecoder(const osgrt::PackedScene& packed) : _packed(packed) {}
+
+    DecodedLight light(int index) const;
+    DecodedMaterial material(int index) const;
+    DecodedDrawable drawable(int index) const;
+    DecodedTexture texture(int index) const;
+
+    /// Rebased position of vertex v of triangle t, and the int in its w.
+    osg::Vec3 position(int triangle, int vertex) const;
+    std::int32_t positionW(int triangle, int vertex) const;
+    osg::Vec4 normal(int triangle, int vertex) const;
+    osg::Vec2 texCoord(const DecodedDrawable& drawable, int triangle, int vertex) const;
+    osg::Vec4 color(const DecodedDrawable& drawable, int triangle, int vertex) const;
+    /// Texel (s, t) of texture `texture`, as stored (RGBA8).
+    std::array<unsigned char, 4> texel(const DecodedTexture& texture, int s, int t) const;
+
+    static std::int32_t bits(float value);
+
+private:
+    const float* recordSlot(int slot) const;
+    osg::Vec4 recordVec4(int slot) const;
+
+    const osgrt::PackedScene& _packed;
+};
+
+} // namespace osgrt_test
+
+#endif

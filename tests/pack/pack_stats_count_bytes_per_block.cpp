@@ -1,0 +1,86 @@
+// PackStats counts what was stored and the bytes of every block (slots times 16 for the float
+// blocks, 8 per texcoord, 4 per texel): 96 bytes of geometry per untextured triangle, 120 per
+// textured one, 48 more with vertex colours; and its report prints those figures.
+
+#include "CollectTestSupport.h"
+#include "PackTestScene.h"
+
+#include <pack/ScenePacker.h>
+
+namespace
+{
+
+bool pack(const osgrt::CollectedScene& scene, osgrt::PackedScene& packed)
+{
+    std::string error;
+    const bool ok = osgrt::packScene(scene, 1 << 20, packed, error);
+    if (!ok) FAIL("packScene failed: " + error);
+    return ok;
+}
+
+} // namespace
+
+int main()
+{
+    osgrt::PackedScene packed;
+    if (pack(osgrt_test::makeMixedScene(), packed))
+    {
+        const osgrt::PackStats& s = packed.stats;
+        CHECK_EQ(s.drawables, 6u);
+        CHECK_EQ(s.triangles, 14u);
+        CHECK_EQ(s.texturedTriangles, 7u);
+        CHECK_EQ(s.coloredTriangles, 4u);
+        CHECK_EQ(s.lights, 2u);
+        CHECK_EQ(s.materials, 4u);
+        CHECK_EQ(s.materialsMerged, 2u);
+        CHECK_EQ(s.textures, 2u);
+        CHECK_EQ(s.texturesShared, 1u);
+        CHECK_EQ(s.textureImages, 2u);
+        CHECK_EQ(s.texels, 16u);
+        CHECK_EQ(s.lightBytes, 2u * 112);
+        CHECK_EQ(s.materialBytes, 4u * 96);
+        CHECK_EQ(s.drawableBytes, 6u * 64);
+        CHECK_EQ(s.textureDirectoryBytes, 2u * 48);
+        CHECK_EQ(s.positionBytes, 14u * 48);
+        CHECK_EQ(s.normalBytes, 14u * 48);
+        CHECK_EQ(s.texCoordBytes, 7u * 24);
+        CHECK_EQ(s.colorBytes, 4u * 48);
+        CHECK_EQ(s.texelBytes, 16u * 4);
+        CHECK_EQ(s.geometryBytes(), 1704u);
+        CHECK_EQ(s.totalBytes(), 2856u);
+        CHECK_NEAR(s.geometryBytesPerTriangle(), 1704.0 / 14.0, 1e-12);
+        CHECK_NEAR(s.totalBytesPerTriangle(), 2856.0 / 14.0, 1e-12);
+        // The stats agree with the buffers' own sizes.
+        CHECK_EQ(packed.sceneRecords.slotCount * 16,
+                 s.lightBytes + s.materialBytes + s.drawableBytes + s.textureDirectoryBytes);
+        CHECK_EQ(packed.trianglePositions.slotCount * 16, s.positionBytes);
+
+        const std::string report = s.report();
+        std::cout << report;
+        CHECK(report.find("6 drawables, 14 triangles (7 textured, 4 with vertex colours), 2 "
+                          "lights") != std::string::npos);
+        CHECK(report.find("4 distinct, 2 drawables reuse one") != std::string::npos);
+        CHECK(report.find("total 2856 bytes; per triangle 121.7 bytes of geometry, 204.0 bytes in "
+                          "all") != std::string::npos);
+    }
+
+    // Untextured, uncoloured geometry: exactly 96 bytes per triangle; textured: 120.
+    {
+        osgrt::CollectedScene scene = osgrt_test::makeMixedScene();
+        for (osgrt::CollectedDrawable& drawable : scene.drawables)
+        {
+            drawable.texture = nullptr;
+            drawable.texCoords.clear();
+            drawable.colors.clear();
+        }
+        osgrt::PackedScene plain;
+        if (pack(scene, plain)) CHECK_EQ(plain.stats.geometryBytesPerTriangle(), 96.0);
+    }
+    {
+        osgrt::CollectedScene scene;
+        osgrt_test::addTexturedTriangles(scene, osgrt_test::makeDistinctTextures(3));
+        osgrt::PackedScene textured;
+        if (pack(scene, textured)) CHECK_EQ(textured.stats.geometryBytesPerTriangle(), 120.0);
+    }
+    return osgrt_test::finishChecks("pack_stats_count_bytes_per_block");
+}

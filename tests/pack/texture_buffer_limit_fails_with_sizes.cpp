@@ -1,0 +1,81 @@
+// Packing checks every buffer texture against GL_MAX_TEXTURE_BUFFER_SIZE before allocating:
+// a limit one texel short of a buffer fails with a message naming the buffer, the texels it
+// needs and the limit, and leaves the output untouched; a limit equal to the largest buffer
+// succeeds. Texels of textures count against the same limit.
+
+#include "CollectTestSupport.h"
+#include "PackTestScene.h"
+
+#include <pack/ScenePacker.h>
+
+namespace
+{
+
+bool contains(const std::string& text, const std::string& part)
+{
+    const bool found = text.find(part) != std::string::npos;
+    if (!found) std::cerr << "message: " << text << "\n  lacks: " << part << std::endl;
+    return found;
+}
+
+} // namespace
+
+int main()
+{
+    const osgrt::CollectedScene scene = osgrt_test::makeMixedScene();
+    // 14 triangles: 42 slots of positions and of normals; the records are 68 slots, the
+    // texels 12 + 4 = 16: the records buffer is the largest.
+    {
+        osgrt::PackedScene packed;
+        packed.triangleCount = -7; // must survive a failed packScene
+        std::string error;
+        CHECK(!osgrt::packScene(scene, 41, packed, error));
+        CHECK(contains(error, "cannot pack the scene"));
+        CHECK(contains(error, "osgrt_trianglePositions (vertex positions of 14 triangles) needs "
+                              "42 texels (672 bytes) but GL_MAX_TEXTURE_BUFFER_SIZE is 41 texels"));
+        CHECK(contains(error, "osgrt_triangleNormals"));
+        CHECK(contains(error, "osgrt_sceneRecords"));
+        CHECK(contains(error, "needs 68 texels"));
+        CHECK(error.find("osgrt_textureTexels") == std::string::npos);
+        CHECK_EQ(packed.triangleCount, -7);
+        CHECK(!packed.trianglePositions.image.valid());
+    }
+    {
+        osgrt::PackedScene packed;
+        std::string error;
+        CHECK(!osgrt::packScene(scene, 67, packed, error));
+        CHECK(contains(error, "osgrt_sceneRecords"));
+        CHECK(contains(error, "needs 68 texels (1088 bytes) but GL_MAX_TEXTURE_BUFFER_SIZE is 67"));
+        CHECK(error.find("osgrt_trianglePositions") == std::string::npos);
+    }
+    {
+        osgrt::PackedScene packed;
+        std::string error;
+        CHECK(osgrt::packScene(scene, 68, packed, error));
+        CHECK(error.empty());
+        CHECK_EQ(packed.sceneRecords.slotCount, 68u);
+    }
+
+    // One 16x16 texture on a single triangle: the texel buffer is the one over the limit.
+    {
+        osgrt::CollectedScene textured;
+        osgrt_test::addTexturedTriangles(
+            textured, {osgrt_test::makeTestTexture(GL_RGB, 16, 16, 3, osg::Texture::REPEAT,
+                                                   osg::Texture::REPEAT, osg::Texture::LINEAR)});
+        osgrt::PackedScene packed;
+        std::string error;
+        CHECK(!osgrt::packScene(textured, 255, packed, error));
+        CHECK(contains(error, "osgrt_textureTexels (texels of 1 images) needs 256 texels (1024 "
+                              "bytes) but GL_MAX_TEXTURE_BUFFER_SIZE is 255 texels"));
+        CHECK(osgrt::packScene(textured, 256, packed, error));
+    }
+
+    // A limit that is no limit at all.
+    {
+        osgrt::PackedScene packed;
+        std::string error;
+        CHECK(!osgrt::packScene(scene, 0, packed, error));
+        CHECK(contains(error, "GL_MAX_TEXTURE_BUFFER_SIZE of 0 texels is not a usable limit"));
+    }
+    return osgrt_test::finishChecks("texture_buffer_limit_fails_with_sizes");
+}
