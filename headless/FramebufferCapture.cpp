@@ -1,5 +1,6 @@
 #include "headless/FramebufferCapture.h"
 
+#include <osg/ClampColor>
 #include <osg/FrameBufferObject>
 #include <osg/GLExtensions>
 #include <osg/GraphicsContext>
@@ -54,7 +55,12 @@ osg::ref_ptr<osg::Image> captureFramebuffer(osg::Camera& camera, std::string& er
     glPixelStorei(GL_PACK_ROW_LENGTH, 0);
     glPixelStorei(GL_PACK_SKIP_ROWS, 0);
     glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
+    // GL_CLAMP_READ_COLOR defaults to GL_FIXED_ONLY, which Mesa applies to its float OSMesa
+    // buffer as if it were fixed point: without this, highlights above 1 would come back as 1.
+    const bool canUnclamp = extensions && extensions->glClampColor;
+    if (canUnclamp) extensions->glClampColor(GL_CLAMP_READ_COLOR, GL_FALSE);
     glReadPixels(x, y, width, height, GL_RGBA, GL_FLOAT, image->data());
+    if (canUnclamp) extensions->glClampColor(GL_CLAMP_READ_COLOR, GL_FIXED_ONLY);
 
     const GLenum glError = glGetError();
     context->releaseContext();

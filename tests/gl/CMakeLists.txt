@@ -16,6 +16,9 @@ target_link_libraries(gl_texture_buffer_constants_upstream PRIVATE osgRaytrace::
 add_executable(osmesa_context_follows_resize osmesa_context_follows_resize.cpp)
 target_link_libraries(osmesa_context_follows_resize PRIVATE osgRaytrace::headless)
 
+add_executable(float_readback_keeps_values_outside_0_1 float_readback_keeps_values_outside_0_1.cpp)
+target_link_libraries(float_readback_keeps_values_outside_0_1 PRIVATE osgRaytrace::headless)
+
 add_executable(image_foreground_check image_foreground_check.cpp)
 target_link_libraries(image_foreground_check PRIVATE osgrt_test_image_pixels)
 
@@ -65,6 +68,9 @@ osgrt_add_test(NAME lit_quad_matches_analytic_lighting NEEDS_FORK
   LABELS gl)
 osgrt_add_test(NAME osmesa_context_follows_resize
   COMMAND osmesa_context_follows_resize
+  LABELS gl)
+osgrt_add_test(NAME float_readback_keeps_values_outside_0_1
+  COMMAND float_readback_keeps_values_outside_0_1
   LABELS gl)
 # The 8-bit preview path needs no exr plugin, so it also runs on the system OSG.
 osgrt_add_test(NAME lit_quad_preview_matches_analytic_lighting
