@@ -1,0 +1,38 @@
+#include "graph/DrawableInstance.h"
+
+#include "graph/ShaderUniformNames.h"
+
+#include <osg/Uniform>
+
+namespace osgrt
+{
+
+osg::ref_ptr<osg::MatrixTransform> createDrawableInstance(const CollectedDrawable& drawable,
+                                                          int packedIndex, const osg::Vec3d& origin)
+{
+    osg::ref_ptr<osg::MatrixTransform> instance = new osg::MatrixTransform(drawable.worldMatrix);
+    instance->setName(drawable.name.empty() ? "raytrace instance" : drawable.name + " (raytrace)");
+    // The collector keeps the drawable const because it only reads it; the reflective graph
+    // shares it as a second parent, which draws it again but does not modify it.
+    instance->addChild(const_cast<osg::Drawable*>(drawable.drawable.get()));
+
+    const osg::Matrixd rebased = drawable.worldMatrix * osg::Matrixd::translate(-origin);
+    osg::Matrixd normalMatrix = osg::Matrixd::inverse(drawable.worldMatrix);
+    // GLSL `N * n` computes n * X for an OSG matrix X (row vectors), and normals transform by
+    // the inverse transpose: X = transpose(inverse(M)); translation does not apply to them.
+    normalMatrix.transpose(osg::Matrixd(normalMatrix));
+    normalMatrix.setTrans(0.0, 0.0, 0.0);
+    for (int i = 0; i < 3; ++i)
+        normalMatrix(i, 3) = 0.0;
+
+    osg::StateSet* state = instance->getOrCreateStateSet();
+    state->addUniform(
+        new osg::Uniform(uniformName::reflectionCoefficient, drawable.reflectionCoefficient));
+    state->addUniform(new osg::Uniform(uniformName::drawableIndex, packedIndex));
+    state->addUniform(new osg::Uniform(uniformName::rebasedModelMatrix, osg::Matrixf(rebased)));
+    state->addUniform(
+        new osg::Uniform(uniformName::rebasedNormalMatrix, osg::Matrixf(normalMatrix)));
+    return instance;
+}
+
+} // namespace osgrt

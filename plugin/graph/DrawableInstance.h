@@ -1,0 +1,24 @@
+#ifndef OSGRT_GRAPH_DRAWABLEINSTANCE_H
+#define OSGRT_GRAPH_DRAWABLEINSTANCE_H
+
+#include "collect/CollectedScene.h"
+
+#include <osg/MatrixTransform>
+#include <osg/Vec3d>
+#include <osg/ref_ptr>
+
+namespace osgrt
+{
+
+/// Pass 2's copy of one collected drawable: a MatrixTransform with the drawable's world matrix
+/// (the camera's view is applied above it, as for the original path) holding the user's own
+/// osg::Drawable, shared, not copied, so both passes rasterize the same vertices. Its StateSet
+/// carries the per-instance uniforms: ReflectionCoefficient (k), the packed drawable index and
+/// the local-to-rebased-world matrices (composed in double, `origin` = PackedScene::origin).
+osg::ref_ptr<osg::MatrixTransform> createDrawableInstance(const CollectedDrawable& drawable,
+                                                          int packedIndex,
+                                                          const osg::Vec3d& origin);
+
+} // namespace osgrt
+
+#endif

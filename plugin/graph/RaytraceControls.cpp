@@ -1,0 +1,61 @@
+#include "graph/RaytraceControls.h"
+
+#include "graph/ShaderUniformNames.h"
+
+#include <algorithm>
+
+namespace osgrt
+{
+namespace
+{
+
+bool drawsEveryObject(RenderMode mode)
+{
+    return mode == RenderMode::FixedAll || mode == RenderMode::ShaderAll;
+}
+
+} // namespace
+
+RaytraceControls::RaytraceControls(const RaytraceOptions& options,
+                                   osg::Node* nonReflectiveInstances)
+    : _settings(options), _mode(new osg::Uniform(uniformName::renderMode, 0)),
+      _method(new osg::Uniform(uniformName::intersectionMethod, 0)),
+      _depth(new osg::Uniform(uniformName::maxDepth, 0)),
+      _nonReflectiveInstances(nonReflectiveInstances)
+{
+    setMode(options.mode);
+    setMethod(options.method);
+    setDepth(options.depth);
+}
+
+void RaytraceControls::setMode(RenderMode mode)
+{
+    _settings.mode = mode;
+    // The uniform holds the position in allRenderModes(), the order raytrace.frag.glsl expects.
+    const std::vector<RenderMode>& modes = allRenderModes();
+    _mode->set(int(std::find(modes.begin(), modes.end(), mode) - modes.begin()));
+    osg::ref_ptr<osg::Node> instances;
+    if (_nonReflectiveInstances.lock(instances))
+        instances->setNodeMask(drawsEveryObject(mode) ? ~0u : 0u);
+}
+
+void RaytraceControls::setMethod(IntersectionMethod method)
+{
+    _settings.method = method;
+    _method->set(method == IntersectionMethod::Geometric ? 1 : 0);
+}
+
+void RaytraceControls::setDepth(int depth)
+{
+    _settings.depth = std::clamp(depth, minimumDepth, maximumDepth);
+    _depth->set(_settings.depth);
+}
+
+std::string RaytraceControls::describe() const
+{
+    return std::string("raytrace: mode=") + renderModeName(_settings.mode) +
+           " method=" + intersectionMethodName(_settings.method) +
+           " depth=" + std::to_string(_settings.depth);
+}
+
+} // namespace osgrt

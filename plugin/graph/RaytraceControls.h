@@ -1,0 +1,51 @@
+#ifndef OSGRT_GRAPH_RAYTRACECONTROLS_H
+#define OSGRT_GRAPH_RAYTRACECONTROLS_H
+
+#include "options/RaytraceOptions.h"
+
+#include <osg/Node>
+#include <osg/Referenced>
+#include <osg/Uniform>
+#include <osg/observer_ptr>
+#include <osg/ref_ptr>
+
+namespace osgrt
+{
+
+/// The run-time settings of a raytrace graph: the uniforms the shaders read for the mode, the
+/// intersection method and the depth, and the group of non-reflective instances that only the
+/// "all" modes draw. Changing a setting here takes effect on the next frame, without reloading:
+/// the runtime keys (keys/RaytraceKeyHandler.h) drive it.
+class RaytraceControls : public osg::Referenced
+{
+public:
+    RaytraceControls(const RaytraceOptions& options, osg::Node* nonReflectiveInstances);
+
+    /// Uniforms to add to the reflective graph's StateSet.
+    osg::Uniform* modeUniform() const { return _mode.get(); }
+    osg::Uniform* methodUniform() const { return _method.get(); }
+    osg::Uniform* depthUniform() const { return _depth.get(); }
+
+    RenderMode mode() const { return _settings.mode; }
+    IntersectionMethod method() const { return _settings.method; }
+    int depth() const { return _settings.depth; }
+
+    void setMode(RenderMode mode);
+    void setMethod(IntersectionMethod method);
+    /// Clamped to minimumDepth .. maximumDepth.
+    void setDepth(int depth);
+
+    /// One line for the console: mode, method, depth.
+    std::string describe() const;
+
+private:
+    RaytraceOptions _settings;
+    osg::ref_ptr<osg::Uniform> _mode;
+    osg::ref_ptr<osg::Uniform> _method;
+    osg::ref_ptr<osg::Uniform> _depth;
+    osg::observer_ptr<osg::Node> _nonReflectiveInstances;
+};
+
+} // namespace osgrt
+
+#endif

@@ -1,0 +1,97 @@
+#include "graph/RaytraceGraph.h"
+
+#include "graph/BackgroundColorCallback.h"
+#include "graph/ContextSupportCallback.h"
+#include "graph/DrawableInstance.h"
+#include "graph/ModelBoundCallback.h"
+#include "graph/RayEpsilon.h"
+#include "graph/ShaderUniformNames.h"
+#include "pack/PackedSceneBinding.h"
+
+#include <osg/BlendEquation>
+#include <osg/BlendFunc>
+#include <osg/Depth>
+
+namespace osgrt
+{
+namespace
+{
+
+/// After the six buffer textures: unit 0 stays free for a shared drawable's own texture.
+constexpr unsigned int firstPackedSceneUnit = 1;
+
+/// osgViewer's default clear colour until the first cull replaces it with the camera's.
+const osg::Vec4 defaultClearColor(0.2f, 0.2f, 0.4f, 1.0f);
+
+const osg::StateAttribute::GLModeValue forced =
+    osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE;
+
+/// Pass 2's state except its program, which ContextSupportCallback attaches.
+void setReflectionPassState(osg::StateSet& state, const PackedScene& packed)
+{
+    state.setRenderBinDetails(2, "RenderBin", osg::StateSet::OVERRIDE_RENDERBIN_DETAILS);
+    // LEQUAL: pass 2 survives exactly where pass 1 left the same depth; no write, the depth is
+    // pass 1's already.
+    state.setAttributeAndModes(new osg::Depth(osg::Depth::LEQUAL, 0.0, 1.0, false), forced);
+    state.setAttributeAndModes(new osg::BlendEquation(osg::BlendEquation::FUNC_ADD), forced);
+    state.setAttributeAndModes(
+        new osg::BlendFunc(osg::BlendFunc::SRC_ALPHA, osg::BlendFunc::ONE_MINUS_SRC_ALPHA), forced);
+    bindPackedScene(packed, state, firstPackedSceneUnit);
+}
+
+} // namespace
+
+RaytraceGraph buildRaytraceGraph(osg::Node& model, const CollectedScene& collected,
+                                 const PackedScene& packed, osg::Program& program,
+                                 const RaytraceOptions& options)
+{
+    osg::ref_ptr<osg::Group> firstPass = new osg::Group;
+    firstPass->setName("raytrace pass 1: the model");
+    firstPass->getOrCreateStateSet()->setRenderBinDetails(1, "RenderBin");
+    firstPass->addChild(&model);
+
+    osg::ref_ptr<osg::Group> reflective = new osg::Group;
+    reflective->setName("raytrace pass 2: reflective instances");
+    osg::ref_ptr<osg::Group> nonReflective = new osg::Group;
+    nonReflective->setName("raytrace pass 2: non-reflective instances (all-object modes)");
+    for (std::size_t i = 0; i < collected.drawables.size(); ++i)
+    {
+        const CollectedDrawable& drawable = collected.drawables[i];
+        osg::ref_ptr<osg::MatrixTransform> instance =
+            createDrawableInstance(drawable, int(i), packed.origin);
+        (drawable.reflectionCoefficient > 0.0f ? reflective : nonReflective)
+            ->addChild(instance.get());
+    }
+
+    osg::ref_ptr<osg::Group> secondPass = new osg::Group;
+    secondPass->setName("raytrace pass 2");
+    secondPass->addChild(reflective.get());
+    secondPass->addChild(nonReflective.get());
+
+    RaytraceGraph graph;
+    graph.controls = new RaytraceControls(options, nonReflective.get());
+    osg::StateSet* state = secondPass->getOrCreateStateSet();
+    setReflectionPassState(*state, packed);
+    secondPass->setCullCallback(new ContextSupportCallback(state, &program, forced));
+    for (osg::Uniform* control : {graph.controls->modeUniform(), graph.controls->methodUniform(),
+                                  graph.controls->depthUniform()})
+    {
+        control->setDataVariance(osg::Object::DYNAMIC);
+        state->addUniform(control);
+    }
+    state->addUniform(new osg::Uniform(uniformName::rayEpsilon, float(rayEpsilon(collected))));
+    osg::ref_ptr<osg::Uniform> background =
+        new osg::Uniform(uniformName::backgroundColor, defaultClearColor);
+    background->setDataVariance(osg::Object::DYNAMIC);
+    state->addUniform(background.get());
+
+    graph.root = new osg::Group;
+    graph.root->setName("raytrace root");
+    graph.root->addChild(firstPass.get());
+    graph.root->addChild(secondPass.get());
+    graph.root->setCullCallback(new BackgroundColorCallback(background.get()));
+    graph.root->setComputeBoundingSphereCallback(new ModelBoundCallback(firstPass.get()));
+    return graph;
+}
+
+} // namespace osgrt

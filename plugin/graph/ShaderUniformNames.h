@@ -1,0 +1,32 @@
+#ifndef OSGRT_GRAPH_SHADERUNIFORMNAMES_H
+#define OSGRT_GRAPH_SHADERUNIFORMNAMES_H
+
+namespace osgrt::uniformName
+{
+
+// The uniforms of shaders/raytrace.*.glsl and scene_trace.glsl that the graph sets (the scene
+// layout's own are in pack/SceneLayout.h). A rename touches the shader and this file.
+
+/// int: position of the mode in allRenderModes() (options/RaytraceOptions.h).
+constexpr const char* renderMode = "osgrt_renderMode";
+/// int: 0 barycentric, 1 geometric.
+constexpr const char* intersectionMethod = "osgrt_intersectionMethod";
+/// int: bounce limit.
+constexpr const char* maxDepth = "osgrt_maxDepth";
+/// float: the self-intersection offset of docs/shading-model.md §5.2.
+constexpr const char* rayEpsilon = "osgrt_rayEpsilon";
+/// vec4: the colour of a ray that hits nothing (the camera's clear colour).
+constexpr const char* backgroundColor = "osgrt_backgroundColor";
+
+// Per drawable instance.
+/// float: k, the drawable's ReflectionCoefficient (pass 2 writes it as alpha).
+constexpr const char* reflectionCoefficient = "ReflectionCoefficient";
+/// int: the drawable's index in the packed scene.
+constexpr const char* drawableIndex = "osgrt_drawableIndex";
+/// mat4: local to rebased world, and its inverse transpose.
+constexpr const char* rebasedModelMatrix = "osgrt_rebasedModelMatrix";
+constexpr const char* rebasedNormalMatrix = "osgrt_rebasedNormalMatrix";
+
+} // namespace osgrt::uniformName
+
+#endif

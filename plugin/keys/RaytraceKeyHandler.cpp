@@ -1,0 +1,80 @@
+#include "keys/RaytraceKeyHandler.h"
+
+#include <osg/ApplicationUsage>
+#include <osg/Notify>
+#include <osgViewer/View>
+
+#include <algorithm>
+
+namespace osgrt
+{
+namespace
+{
+
+constexpr int cycleModeKey = 'r';
+constexpr int toggleMethodKey = 'i';
+constexpr int deeperKey = ']';
+constexpr int shallowerKey = '[';
+
+template <typename T> T nextOf(const std::vector<T>& values, T current)
+{
+    auto at = std::find(values.begin(), values.end(), current);
+    return (at == values.end() || at + 1 == values.end()) ? values.front() : *(at + 1);
+}
+
+} // namespace
+
+bool RaytraceKeyHandler::handle(const osgGA::GUIEventAdapter& event,
+                                osgGA::GUIActionAdapter& action, osg::Object* object,
+                                osg::NodeVisitor*)
+{
+    const bool asNodeCallback = object != nullptr;
+    if (asNodeCallback)
+    {
+        if (_registeredWithView) return false;
+        if (osgViewer::View* view = dynamic_cast<osgViewer::View*>(action.asView()))
+        {
+            // The view handles this same event after the scene's event traversal.
+            view->addEventHandler(this);
+            _registeredWithView = true;
+            return false;
+        }
+    }
+    if (event.getEventType() != osgGA::GUIEventAdapter::KEYDOWN || event.getHandled()) return false;
+    return applyKey(event.getKey());
+}
+
+bool RaytraceKeyHandler::applyKey(int key)
+{
+    switch (key)
+    {
+    case cycleModeKey:
+        _controls->setMode(nextOf(allRenderModes(), _controls->mode()));
+        break;
+    case toggleMethodKey:
+        _controls->setMethod(nextOf(allIntersectionMethods(), _controls->method()));
+        break;
+    case deeperKey:
+        _controls->setDepth(_controls->depth() + 1);
+        break;
+    case shallowerKey:
+        _controls->setDepth(_controls->depth() - 1);
+        break;
+    default:
+        return false;
+    }
+    OSG_NOTICE << _controls->describe() << std::endl;
+    return true;
+}
+
+void RaytraceKeyHandler::getUsage(osg::ApplicationUsage& usage) const
+{
+    usage.addKeyboardMouseBinding("r", "raytrace: cycle the render mode (fixed-reflective, "
+                                       "fixed-all, shader-reflective, shader-all)");
+    usage.addKeyboardMouseBinding("i", "raytrace: toggle the ray/triangle test (barycentric, "
+                                       "geometric)");
+    usage.addKeyboardMouseBinding("]", "raytrace: one more reflection bounce");
+    usage.addKeyboardMouseBinding("[", "raytrace: one reflection bounce less");
+}
+
+} // namespace osgrt

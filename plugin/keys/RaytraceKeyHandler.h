@@ -1,0 +1,43 @@
+#ifndef OSGRT_KEYS_RAYTRACEKEYHANDLER_H
+#define OSGRT_KEYS_RAYTRACEKEYHANDLER_H
+
+#include "graph/RaytraceControls.h"
+
+#include <osgGA/GUIEventHandler>
+
+namespace osgrt
+{
+
+/// Runtime keys for a raytrace graph, chosen among the keys osgviewer's default handlers leave
+/// free (StatsHandler s/S, StateSetManipulator b/l/t/w, WindowSizeHandler f/</>, ThreadingHandler
+/// m/e, RecordCameraPathHandler z/Z, LODScaleHandler * and /, ScreenCaptureHandler c/C,
+/// HelpHandler h, camera manipulators 1-9 and space):
+///   r  cycle the render mode      i  toggle the intersection method
+///   ]  one more bounce            [  one bounce less
+///
+/// Attached to the plugin's root as an event callback, so any viewer that runs an event
+/// traversal sees it. osgViewer's help ('h') lists only a view's own handlers, so on its first
+/// event the handler also adds itself to the osgViewer::View it arrives through, and from then
+/// on handles keys there only (no event is handled twice).
+class RaytraceKeyHandler : public osgGA::GUIEventHandler
+{
+public:
+    explicit RaytraceKeyHandler(RaytraceControls* controls) : _controls(controls) {}
+
+    bool handle(const osgGA::GUIEventAdapter& event, osgGA::GUIActionAdapter& action,
+                osg::Object* object, osg::NodeVisitor* visitor) override;
+    using osgGA::GUIEventHandler::handle;
+
+    void getUsage(osg::ApplicationUsage& usage) const override;
+
+    /// Applies one key; true when it was one of ours.
+    bool applyKey(int key);
+
+private:
+    osg::ref_ptr<RaytraceControls> _controls;
+    bool _registeredWithView = false;
+};
+
+} // namespace osgrt
+
+#endif

@@ -1,0 +1,191 @@
+#include "options/RaytraceOptions.h"
+
+#include <cctype>
+#include <cerrno>
+#include <cstdlib>
+
+namespace osgrt
+{
+namespace
+{
+
+/// Splits at whitespace and commas: osgDB option strings separate options by spaces, and the
+/// file-name form `model.osgt.depth=2,mode=shader-all.raytrace` by commas. A reflect= glob cannot
+/// contain either, which ReflectRule's own parser does not need.
+std::vector<std::string> tokens(const std::string& text)
+{
+    std::vector<std::string> result;
+    std::string current;
+    for (char c : text)
+    {
+        if (c == ',' || c == ' ' || c == '\t' || c == '\n' || c == '\r')
+        {
+            if (!current.empty()) result.push_back(current);
+            current.clear();
+        }
+        else
+            current += c;
+    }
+    if (!current.empty()) result.push_back(current);
+    return result;
+}
+
+std::string acceptedModes()
+{
+    std::string names;
+    for (RenderMode mode : allRenderModes())
+        names += (names.empty() ? "" : "|") + std::string(renderModeName(mode));
+    return names;
+}
+
+std::string acceptedMethods()
+{
+    std::string names;
+    for (IntersectionMethod method : allIntersectionMethods())
+        names += (names.empty() ? "" : "|") + std::string(intersectionMethodName(method));
+    return names;
+}
+
+bool parseDepth(const std::string& value, int& depth)
+{
+    if (value.empty()) return false;
+    errno = 0;
+    char* end = nullptr;
+    long parsed = std::strtol(value.c_str(), &end, 10);
+    if (errno != 0 || *end != '\0') return false;
+    if (parsed < minimumDepth || parsed > maximumDepth) return false;
+    depth = int(parsed);
+    return true;
+}
+
+} // namespace
+
+const char* renderModeName(RenderMode mode)
+{
+    switch (mode)
+    {
+    case RenderMode::FixedReflective:
+        return "fixed-reflective";
+    case RenderMode::FixedAll:
+        return "fixed-all";
+    case RenderMode::ShaderReflective:
+        return "shader-reflective";
+    case RenderMode::ShaderAll:
+        return "shader-all";
+    }
+    return "";
+}
+
+const char* intersectionMethodName(IntersectionMethod method)
+{
+    return method == IntersectionMethod::Barycentric ? "barycentric" : "geometric";
+}
+
+const std::vector<RenderMode>& allRenderModes()
+{
+    static const std::vector<RenderMode> modes = {RenderMode::FixedReflective, RenderMode::FixedAll,
+                                                  RenderMode::ShaderReflective,
+                                                  RenderMode::ShaderAll};
+    return modes;
+}
+
+const std::vector<IntersectionMethod>& allIntersectionMethods()
+{
+    static const std::vector<IntersectionMethod> methods = {IntersectionMethod::Barycentric,
+                                                            IntersectionMethod::Geometric};
+    return methods;
+}
+
+bool applyRaytraceOptions(const std::string& text, RaytraceOptions& options, std::string& error)
+{
+    const std::string accepted = "accepted: depth=" + std::to_string(minimumDepth) + ".." +
+                                 std::to_string(maximumDepth) + ", mode=" + acceptedModes() +
+                                 ", method=" + acceptedMethods() +
+                                 ", reflect=NAME_GLOB:COEF, stats";
+    for (const std::string& token : tokens(text))
+    {
+        if (token == "stats")
+        {
+            options.stats = true;
+            continue;
+        }
+        std::string::size_type equals = token.find('=');
+        std::string key = token.substr(0, equals);
+        std::string value = equals == std::string::npos ? std::string() : token.substr(equals + 1);
+        if (key == "depth" && equals != std::string::npos)
+        {
+            if (!parseDepth(value, options.depth))
+            {
+                error = "raytrace option '" + token + "': depth must be an integer in " +
+                        std::to_string(minimumDepth) + ".." + std::to_string(maximumDepth);
+                return false;
+            }
+        }
+        else if (key == "mode" && equals != std::string::npos)
+        {
+            bool found = false;
+            for (RenderMode mode : allRenderModes())
+                if (value == renderModeName(mode))
+                {
+                    options.mode = mode;
+                    found = true;
+                }
+            if (!found)
+            {
+                error = "raytrace option '" + token + "': mode must be one of " + acceptedModes();
+                return false;
+            }
+        }
+        else if (key == "method" && equals != std::string::npos)
+        {
+            bool found = false;
+            for (IntersectionMethod method : allIntersectionMethods())
+                if (value == intersectionMethodName(method))
+                {
+                    options.method = method;
+                    found = true;
+                }
+            if (!found)
+            {
+                error =
+                    "raytrace option '" + token + "': method must be one of " + acceptedMethods();
+                return false;
+            }
+        }
+        else if (key == "reflect" && equals != std::string::npos)
+        {
+            ReflectRule rule;
+            std::string ruleError;
+            if (!parseReflectRule(value, rule, ruleError))
+            {
+                error = "raytrace option: " + ruleError;
+                return false;
+            }
+            options.reflectRules.push_back(rule);
+        }
+        else
+        {
+            error = "unknown raytrace option '" + token + "' (" + accepted + ")";
+            return false;
+        }
+    }
+    return true;
+}
+
+bool looksLikeParameters(const std::string& text)
+{
+    std::vector<std::string> items = tokens(text);
+    if (items.empty()) return false;
+    for (const std::string& item : items)
+    {
+        if (item == "stats") continue;
+        // A key is a plain word: "osgt.depth=2" is an extension followed by parameters.
+        std::string::size_type equals = item.find('=');
+        if (equals == std::string::npos || equals == 0) return false;
+        for (std::string::size_type i = 0; i < equals; ++i)
+            if (!std::isalpha(static_cast<unsigned char>(item[i])) && item[i] != '_') return false;
+    }
+    return true;
+}
+
+} // namespace osgrt

@@ -1,0 +1,67 @@
+#ifndef OSGRT_OPTIONS_RAYTRACEOPTIONS_H
+#define OSGRT_OPTIONS_RAYTRACEOPTIONS_H
+
+#include "collect/ReflectRule.h"
+
+#include <string>
+#include <vector>
+
+namespace osgrt
+{
+
+/// The 2013 design's four render modes: which lighting pass 1 (and the shader) uses, and
+/// whether the shader runs on the reflective objects only or on every object
+/// (docs/shading-model.md §8).
+enum class RenderMode
+{
+    FixedReflective, ///< fixed-function lighting; the shader adds reflections on mirrors only
+    FixedAll, ///< fixed-function lighting; the shader runs on all objects, mirrors only reflect
+    ShaderReflective, ///< per-fragment lighting and reflection on mirrors; Gouraud elsewhere
+    ShaderAll         ///< per-fragment lighting everywhere, reflections on mirrors
+};
+
+/// The two ray/triangle inside tests of the design (shaders/intersection.glsl).
+enum class IntersectionMethod
+{
+    Barycentric, ///< Ericson's barycentric coordinates
+    Geometric    ///< inside-outside test with edge cross products
+};
+
+/// Everything the pseudo-loader accepts, with its defaults.
+struct RaytraceOptions
+{
+    /// Reflection bounces (docs/shading-model.md §5: 0 shows no reflections).
+    int depth = 4;
+    RenderMode mode = RenderMode::FixedReflective;
+    IntersectionMethod method = IntersectionMethod::Barycentric;
+    std::vector<ReflectRule> reflectRules;
+    /// Print the packing statistics (PackStats::report) with OSG_NOTICE.
+    bool stats = false;
+};
+
+constexpr int minimumDepth = 0;
+/// The shader's bounce loop is unrolled up to this many iterations.
+constexpr int maximumDepth = 8;
+
+/// The option names, for supportsOption() and error messages.
+const char* renderModeName(RenderMode mode);
+const char* intersectionMethodName(IntersectionMethod method);
+/// Every mode and method, in the order the runtime keys cycle them.
+const std::vector<RenderMode>& allRenderModes();
+const std::vector<IntersectionMethod>& allIntersectionMethods();
+
+/// Applies every whitespace- or comma-separated `key=value` (or `stats`) token of `text` to
+/// `options`, later tokens winning (reflect= tokens accumulate). On the first unknown or
+/// malformed token returns false with `error` naming the token and what is accepted; `options`
+/// may then be partly updated, so the caller must not use it.
+bool applyRaytraceOptions(const std::string& text, RaytraceOptions& options, std::string& error);
+
+/// True when `text` looks like raytrace parameters rather than a file extension: every
+/// comma-separated item is `word=value` (word: letters and '_') or `stats`. Used to tell
+/// `model.osgt.depth=2.raytrace` from `model.osgt.raytrace`; unknown words are parameters too,
+/// so that applyRaytraceOptions reports them instead of the model failing to load.
+bool looksLikeParameters(const std::string& text);
+
+} // namespace osgrt
+
+#endif

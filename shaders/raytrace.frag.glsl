@@ -1,0 +1,76 @@
+#version 330 compatibility
+// raytrace.frag.glsl: pass 2's fragment shader (docs/shading-model.md §5 and §8). It runs on the
+// rasterized fragments of the drawables of the reflective graph; the primary hit is the
+// fragment itself (depth 0), the reflected ray is traced through the packed scene.
+#include "scene_layout.glsl"
+#include "lighting.glsl"
+#include "scene_trace.glsl"
+
+/// The render mode (options/RaytraceOptions.h order): 0 fixed-reflective, 1 fixed-all,
+/// 2 shader-reflective, 3 shader-all.
+uniform int osgrt_renderMode;
+/// Per drawable instance: its coefficient k (0 for the non-reflective ones the "all" modes draw)
+/// and its index in the packed scene.
+uniform float ReflectionCoefficient;
+uniform int osgrt_drawableIndex;
+
+in vec3 osgrt_worldPosition;
+in vec3 osgrt_worldNormal;
+in vec4 osgrt_vertexColor;
+in vec2 osgrt_texCoord;
+
+const int OSGRT_MODE_FIXED_ALL = 1;
+const int OSGRT_MODE_SHADER_REFLECTIVE = 2;
+
+void main()
+{
+    bool shaderLighting = osgrt_renderMode >= OSGRT_MODE_SHADER_REFLECTIVE;
+    float k = ReflectionCoefficient;
+    bool reflects = k > 0.0 && osgrt_maxDepth >= 1;
+    // Fixed lighting: pass 1 already holds the fragment's colour; without a reflection there
+    // is nothing to add (fixed-all's non-reflective objects do no work).
+    if (!shaderLighting && !reflects) discard;
+
+    vec3 position = osgrt_worldPosition;
+    vec3 direction = normalize(position - osgrt_eyePosition());
+    // The triangle's plane from the screen-space derivatives of the position, turned to the
+    // viewer: n_f of §5.1 (its sign from the derivatives is not the winding, so it is set by
+    // the view direction; gl_FrontFacing is GL's exact facing decision).
+    vec3 planeNormal = normalize(cross(dFdx(position), dFdy(position)));
+    vec3 facingNormal = dot(planeNormal, direction) < 0.0 ? planeNormal : -planeNormal;
+    vec3 geometricNormal = gl_FrontFacing ? facingNormal : -facingNormal;
+
+    SceneDrawable drawable = fetchDrawable(osgrt_drawableIndex);
+    SurfacePoint point;
+    point.drawable = osgrt_drawableIndex;
+    point.position = position;
+    bool useFlatNormal = (drawable.flags & OSGRT_DRAWABLE_FLAG_NORMALS_GENERATED) != 0 ||
+                dot(osgrt_worldNormal, osgrt_worldNormal) == 0.0;
+    point.shadingNormal = useFlatNormal ? geometricNormal : normalize(osgrt_worldNormal);
+    point.frontFacing = gl_FrontFacing;
+    point.hasColor = drawable.colorOffset >= 0;
+    point.color = osgrt_vertexColor;
+    point.texCoord = osgrt_texCoord;
+
+    vec3 reflection = vec3(0.0);
+    if (reflects)
+    {
+        vec3 origin;
+        vec3 reflected;
+        reflectRay(position, direction, point.shadingNormal, geometricNormal, gl_FrontFacing,
+                   origin, reflected);
+        reflection = traceReflection(origin, reflected);
+    }
+
+    if (!shaderLighting)
+    {
+        // Blended over pass 1 with alpha k: (1 - k) pass1 + k trace.
+        gl_FragColor = vec4(reflection, k);
+        return;
+    }
+    // §8: pass 1's Gouraud colour must not leak in; alpha 1 replaces it through the same blend.
+    // §4.2 non-local viewer for the rasterized point: eye-space +z.
+    vec3 viewer = normalize(osgrt_eyeToWorldDirection(vec3(0.0, 0.0, 1.0)));
+    vec3 local = shadeSurface(point, viewer).rgb;
+    gl_FragColor = vec4(reflects ? mix(local, reflection, k) : local, 1.0);
+}

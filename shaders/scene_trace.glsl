@@ -1,0 +1,146 @@
+// scene_trace.glsl: closest hit over the packed scene and the reflection loop of
+// docs/shading-model.md §5 (trace, reflect, self-intersection offset).
+#include "scene_layout.glsl"
+#include "lighting.glsl"
+#include "intersection.glsl"
+
+/// Bounce limit (docs/shading-model.md §5 maxDepth; 0 = no reflections). At most
+/// OSGRT_MAX_BOUNCES, the loop bound GLSL needs to be constant.
+uniform int osgrt_maxDepth;
+/// 0: intersectBarycentric, 1: intersectGeometric (switchable at run time).
+uniform int osgrt_intersectionMethod;
+/// §5.2: epsilon = 2^-16 * the largest |coordinate| of the scene, computed on the CPU.
+uniform float osgrt_rayEpsilon;
+/// What a ray that hits nothing returns: the camera's clear colour.
+uniform vec4 osgrt_backgroundColor;
+
+const int OSGRT_MAX_BOUNCES = 8;
+const int OSGRT_METHOD_GEOMETRIC = 1;
+
+struct RayHit
+{
+    float t;
+    int triangle;
+    /// Weights of vertices 1 and 2 (intersection.glsl).
+    vec2 st;
+};
+
+bool intersectTriangle(vec3 origin, vec3 direction, SceneTriangle triangle, float tMax,
+                       out float t, out vec2 st)
+{
+    if (osgrt_intersectionMethod == OSGRT_METHOD_GEOMETRIC)
+        return intersectGeometric(origin, direction, triangle.position0, triangle.position1,
+                                  triangle.position2, tMax, t, st);
+    return intersectBarycentric(origin, direction, triangle.position0, triangle.position1,
+                                triangle.position2, tMax, t, st);
+}
+
+/// Closest hit with t > 0 over every drawable whose bounding sphere the ray can reach; ties go
+/// to the lower drawable and triangle (strict <), as in the reference (§6). direction: unit.
+bool closestHit(vec3 origin, vec3 direction, out RayHit hit)
+{
+    hit.t = 3.0e38;
+    hit.triangle = -1;
+    hit.st = vec2(0.0);
+    for (int d = 0; d < osgrt_drawableCount; ++d)
+    {
+        // Only the triangle range and the bound: the full record costs two more fetches.
+        int base = osgrt_drawableRecordsStart + d * OSGRT_DRAWABLE_SLOTS;
+        ivec4 range = floatBitsToInt(osgrt_record(base + 0));
+        vec4 bound = osgrt_record(base + 2);
+        if (!rayMayHitSphere(origin, direction, bound.xyz, bound.w, hit.t)) continue;
+        for (int i = range.x; i < range.x + range.y; ++i)
+        {
+            float t;
+            vec2 st;
+            if (intersectTriangle(origin, direction, fetchTriangle(i), hit.t, t, st))
+            {
+                hit.t = t;
+                hit.triangle = i;
+                hit.st = st;
+            }
+        }
+    }
+    return hit.triangle >= 0;
+}
+
+/// The surface a ray hit, interpolated as §3 says; also returns the geometric normal.
+SurfacePoint surfaceAtHit(RayHit hit, vec3 origin, vec3 direction, out vec3 geometricNormal)
+{
+    SceneTriangle triangle = fetchTriangle(hit.triangle);
+    SceneDrawable drawable = fetchDrawable(triangle.drawableIndex);
+    vec3 w = vec3(1.0 - hit.st.x - hit.st.y, hit.st.x, hit.st.y);
+    geometricNormal = normalize(cross(triangle.position1 - triangle.position0,
+                                      triangle.position2 - triangle.position0));
+
+    SurfacePoint point;
+    point.drawable = triangle.drawableIndex;
+    point.position = origin + hit.t * direction;
+    vec3 normal = w.x * fetchVertexNormal(hit.triangle, 0) +
+                  w.y * fetchVertexNormal(hit.triangle, 1) +
+                  w.z * fetchVertexNormal(hit.triangle, 2);
+    point.shadingNormal = dot(normal, normal) > 0.0 ? normalize(normal) : geometricNormal;
+    point.frontFacing = dot(geometricNormal, direction) < 0.0;
+    point.hasColor = drawable.colorOffset >= 0;
+    point.color = vec4(0.0);
+    if (point.hasColor)
+        point.color = w.x * fetchVertexColor(drawable, hit.triangle, 0) +
+                      w.y * fetchVertexColor(drawable, hit.triangle, 1) +
+                      w.z * fetchVertexColor(drawable, hit.triangle, 2);
+    point.texCoord = vec2(0.0);
+    if (drawable.texCoordOffset >= 0)
+        point.texCoord = w.x * fetchTexCoord(drawable, hit.triangle, 0) +
+                         w.y * fetchTexCoord(drawable, hit.triangle, 1) +
+                         w.z * fetchTexCoord(drawable, hit.triangle, 2);
+    return point;
+}
+
+/// §5.1: the reflected direction off a point, and §5.2's offset origin. shadingNormal and
+/// geometricNormal are as stored (not turned); frontFacing is GL's decision for the point.
+void reflectRay(vec3 position, vec3 direction, vec3 shadingNormal, vec3 geometricNormal,
+                bool frontFacing, out vec3 newOrigin, out vec3 newDirection)
+{
+    vec3 facingNormal = frontFacing ? geometricNormal : -geometricNormal;
+    vec3 reflectingNormal = frontFacing ? shadingNormal : -shadingNormal;
+    newDirection = reflect(direction, reflectingNormal);
+    // Grazing incidence on a curved mirror: the shading normal tilts past the plane.
+    if (dot(newDirection, facingNormal) <= 0.0) newDirection = reflect(direction, facingNormal);
+    newDirection = normalize(newDirection);
+    newOrigin = position + osgrt_rayEpsilon * facingNormal;
+}
+
+/// trace(ray, 1) of §5, iteratively. The recursion
+///     trace_j = (1 - k_j) local_j + k_j trace_(j+1)
+/// is linear, so it is accumulated front to back with the product of the coefficients seen so
+/// far (`weight`): no stack of hits is needed, unlike the 2013 design, which stored up to 30 hits
+/// and lit them walking back. The result is the same sum.
+vec3 traceReflection(vec3 origin, vec3 direction)
+{
+    vec3 color = vec3(0.0);
+    float weight = 1.0;
+    for (int depth = 1; depth <= OSGRT_MAX_BOUNCES; ++depth)
+    {
+        RayHit hit;
+        if (!closestHit(origin, direction, hit))
+        {
+            color += weight * osgrt_backgroundColor.rgb;
+            break;
+        }
+        vec3 geometricNormal;
+        SurfacePoint point = surfaceAtHit(hit, origin, direction, geometricNormal);
+        // §4.2: a point reached by a reflection is lit for a viewer at the ray's origin.
+        vec3 local = shadeSurface(point, -direction).rgb;
+        float k = fetchDrawable(point.drawable).reflectionCoefficient;
+        if (k > 0.0 && depth < osgrt_maxDepth)
+        {
+            color += weight * (1.0 - k) * local;
+            weight *= k;
+            reflectRay(point.position, direction, point.shadingNormal, geometricNormal,
+                       point.frontFacing, origin, direction);
+            continue;
+        }
+        color += weight * local;
+        break;
+    }
+    return color;
+}

@@ -1,0 +1,59 @@
+# Tests of the osgdb_raytrace plugin end to end (label "raytrace"): render through osgrt-render
+# on OSMesa and compare with the original model, with osgrt-reference, or with each other.
+set(scenes "${PROJECT_SOURCE_DIR}/scenes")
+
+osgrt_add_test(NAME raytrace_bad_options_fail_with_message
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/bad_options_fail_with_message.sh"
+          $<TARGET_FILE:osgrt-render> "${scenes}/default.osgt"
+  NEEDS_FORK LABELS raytrace)
+
+osgrt_add_test(NAME raytrace_scene_without_mirrors_renders_unchanged
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/scene_without_mirrors_renders_unchanged.sh"
+          $<TARGET_FILE:osgrt-render> $<TARGET_FILE:image_difference_check>
+          "${scenes}/lit-quad.osgt"
+  NEEDS_FORK LABELS raytrace)
+
+osgrt_add_test(NAME raytrace_file_name_parameters_equal_reader_options
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/file_name_parameters_equal_reader_options.sh"
+          $<TARGET_FILE:osgrt-render> $<TARGET_FILE:image_difference_check>
+          "${scenes}/default.osgt"
+  NEEDS_FORK LABELS raytrace)
+
+osgrt_add_test(NAME raytrace_old_context_shows_model_without_reflections
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/old_context_shows_model_without_reflections.sh"
+          $<TARGET_FILE:osgrt-render> $<TARGET_FILE:image_difference_check>
+          "${scenes}/default.osgt"
+  NEEDS_FORK LABELS raytrace)
+
+add_executable(runtime_keys_switch_settings runtime_keys_switch_settings.cpp)
+target_link_libraries(runtime_keys_switch_settings PRIVATE osgRaytrace::osg)
+osgrt_add_test(NAME raytrace_runtime_keys_switch_settings
+  COMMAND runtime_keys_switch_settings "${scenes}/default.osgt.raytrace"
+  NEEDS_FORK LABELS raytrace)
+
+# The rest need the reference renderer's mirror mask and the EXR reader (OpenEXR 3).
+if(NOT TARGET osgrt_reference_image)
+  osgrt_add_test(NAME raytrace_image_tests_need_openexr
+    COMMAND sh -c "echo 'skipped: OpenEXR 3 not found, no osgrt-reference'; exit 77"
+    LABELS raytrace)
+  return()
+endif()
+
+add_executable(masked_difference_check masked_difference_check.cpp)
+target_include_directories(masked_difference_check PRIVATE
+  "${PROJECT_SOURCE_DIR}/tests/reference/image")
+target_link_libraries(masked_difference_check PRIVATE osgrt_reference_image)
+
+foreach(test
+    renders_without_gl_errors_and_changes_mirrors
+    mirrors_show_pass_two_without_depth_fighting
+    intersection_methods_agree
+    fixed_lighting_blends_reflection_over_pass_one
+    shader_lighting_matches_reference)
+  osgrt_add_test(NAME raytrace_${test}
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/${test}.sh"
+            $<TARGET_FILE:osgrt-render> $<TARGET_FILE:osgrt-reference>
+            $<TARGET_FILE:osgrt-compare> $<TARGET_FILE:masked_difference_check>
+            "${scenes}/default.osgt" "${PROJECT_SOURCE_DIR}/shaders"
+    NEEDS_FORK LABELS raytrace TIMEOUT 600)
+endforeach()

@@ -1,0 +1,28 @@
+#!/bin/sh
+# Unknown or malformed raytrace options, given as reader options or in the file name, make the
+# load fail with a message naming the option and what is accepted (no half-configured graph).
+# usage: bad_options_fail_with_message.sh OSGRT_RENDER DEFAULT_OSGT
+set -u
+render=$1 scene=$2
+work=$(mktemp -d) || exit 1
+trap 'rm -rf "$work"' EXIT
+expect=$(dirname "$0")/../gl/expect_failure.sh
+status=0
+check() { # PATTERN FILE [OPTIONS]: osgrt-render exits 4 (scene unreadable)
+    sh "$expect" 4 "$1" "$render" "$2" -O "${3:-}" -o "$work/x.exr" --size 64x48 || status=1
+}
+check "unknown raytrace option 'bogus=1' \(accepted: depth=0\.\.8, mode=" "$scene.raytrace" "bogus=1"
+check "raytrace option 'depth=x': depth must be an integer in 0\.\.8" "$scene.raytrace" "depth=x"
+check "raytrace option 'depth=9': depth must be an integer in 0\.\.8" "$scene.raytrace" "depth=9"
+check "raytrace option 'mode=nope': mode must be one of fixed-reflective\|fixed-all\|shader-reflective\|shader-all" \
+    "$scene.raytrace" "mode=nope"
+check "raytrace option 'method=fast': method must be one of barycentric\|geometric" \
+    "$scene.raytrace" "method=fast"
+check "reflect=mirror: expected NAME_GLOB:COEF" "$scene.raytrace" "reflect=mirror"
+# The same through the file name.
+check "raytrace option 'depth=x': depth must be an integer" "$scene.depth=x.raytrace"
+check "unknown raytrace option 'bogus=1'" "$scene.depth=2,bogus=1.raytrace"
+# A missing model is named (osgrt-render exits 3: not found).
+sh "$expect" 3 "raytrace: cannot find the model file '.*no-such-model\.osgt'" "$render" \
+    "$(dirname "$scene")/no-such-model.osgt.depth=2.raytrace" -o "$work/x.exr" || status=1
+exit $status
