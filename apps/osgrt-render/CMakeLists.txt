@@ -5,4 +5,4 @@ add_executable(osgrt-render
   main.cpp)
 # osgRaytrace::headless brings OSG after libOSMesa; naming osgRaytrace::osg first here would
 # undo that order (see headless/CMakeLists.txt).
-target_link_libraries(osgrt-render PRIVATE osgRaytrace::headless)
+target_link_libraries(osgrt-render PRIVATE osgRaytrace::headless osgRaytrace::cli)

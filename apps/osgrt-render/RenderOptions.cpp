@@ -1,8 +1,7 @@
 #include "RenderOptions.h"
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
+#include "cli/CommandLineValues.h"
+
 #include <sstream>
 #include <vector>
 
@@ -12,94 +11,16 @@ namespace osgrt
 namespace
 {
 
-// Digits only: strtol alone would also take signs and leading blanks.
-bool parseInteger(const std::string& text, long& value)
-{
-    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return false;
-    char* end = nullptr;
-    errno = 0;
-    value = std::strtol(text.c_str(), &end, 10);
-    return errno == 0 && end && *end == '\0';
-}
-
-bool parseNumber(const std::string& text, double& value)
-{
-    if (text.empty()) return false;
-    char* end = nullptr;
-    errno = 0;
-    value = std::strtod(text.c_str(), &end);
-    return errno == 0 && end && *end == '\0' && std::isfinite(value);
-}
-
-std::vector<std::string> split(const std::string& text, char separator)
-{
-    std::vector<std::string> parts;
-    std::string::size_type start = 0;
-    for (;;)
-    {
-        const std::string::size_type at = text.find(separator, start);
-        parts.push_back(
-            text.substr(start, at == std::string::npos ? std::string::npos : at - start));
-        if (at == std::string::npos) return parts;
-        start = at + 1;
-    }
-}
-
 bool parseSize(const std::string& text, RenderOptions& options, std::string& error)
 {
-    const std::vector<std::string> parts = split(text, 'x');
-    long width = 0, height = 0;
-    if (parts.size() != 2 || !parseInteger(parts[0], width) || !parseInteger(parts[1], height))
-    {
-        error = "bad --size '" + text + "': expected WIDTHxHEIGHT in pixels, e.g. 640x480";
-        return false;
-    }
-    if (width < RenderOptions::minImageSize || width > RenderOptions::maxImageSize ||
-        height < RenderOptions::minImageSize || height > RenderOptions::maxImageSize)
-    {
-        std::ostringstream message;
-        message << "bad --size '" << text << "': width and height must each be in "
-                << RenderOptions::minImageSize << ".." << RenderOptions::maxImageSize;
-        error = message.str();
-        return false;
-    }
-    options.width = int(width);
-    options.height = int(height);
-    return true;
+    return cli::parseImageSize(text, RenderOptions::minImageSize, RenderOptions::maxImageSize,
+                               options.width, options.height, error);
 }
 
 bool parseCamera(const std::string& text, RenderOptions& options, std::string& error)
 {
-    const std::vector<std::string> parts = split(text, ',');
-    double values[9];
-    bool numeric = parts.size() == 9;
-    for (size_t i = 0; numeric && i < parts.size(); ++i)
-        numeric = parseNumber(parts[i], values[i]);
-    if (!numeric)
-    {
-        error = "bad --camera '" + text +
-                "': expected 9 comma-separated numbers ex,ey,ez,cx,cy,cz,ux,uy,uz "
-                "(eye, centre, up)";
+    if (!cli::parseCameraVectors(text, options.eye, options.center, options.up, error))
         return false;
-    }
-    options.eye.set(values[0], values[1], values[2]);
-    options.center.set(values[3], values[4], values[5]);
-    options.up.set(values[6], values[7], values[8]);
-
-    const osg::Vec3d look = options.center - options.eye;
-    if (look.length() == 0.0)
-    {
-        error = "bad --camera '" + text + "': eye and centre are the same point";
-        return false;
-    }
-    osg::Vec3d lookDirection = look, upDirection = options.up;
-    lookDirection.normalize();
-    if (upDirection.normalize() == 0.0 || (lookDirection ^ upDirection).length() < 1e-9)
-    {
-        error =
-            "bad --camera '" + text + "': the up vector is zero or parallel to the view direction";
-        return false;
-    }
     options.homeCamera = false;
     return true;
 }
@@ -107,7 +28,8 @@ bool parseCamera(const std::string& text, RenderOptions& options, std::string& e
 bool parseFrames(const std::string& text, RenderOptions& options, std::string& error)
 {
     long frames = 0;
-    if (!parseInteger(text, frames) || frames < 1 || frames > long(RenderOptions::maxFrames))
+    if (!cli::parseWholeNumber(text, frames) || frames < 1 ||
+        frames > long(RenderOptions::maxFrames))
     {
         std::ostringstream message;
         message << "bad --frames '" << text << "': expected a whole number in 1.."
@@ -121,10 +43,10 @@ bool parseFrames(const std::string& text, RenderOptions& options, std::string& e
 
 bool parseGLVersion(const std::string& text, RenderOptions& options, std::string& error)
 {
-    const std::vector<std::string> parts = split(text, '.');
+    const std::vector<std::string> parts = cli::split(text, '.');
     long major = 0, minor = 0;
-    if (parts.size() != 2 || !parseInteger(parts[0], major) || !parseInteger(parts[1], minor) ||
-        major < 1)
+    if (parts.size() != 2 || !cli::parseWholeNumber(parts[0], major) ||
+        !cli::parseWholeNumber(parts[1], minor) || major < 1)
     {
         error = "bad --gl '" + text + "': expected MAJOR.MINOR, e.g. 4.5";
         return false;

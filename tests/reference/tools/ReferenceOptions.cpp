@@ -1,8 +1,7 @@
 #include "ReferenceOptions.h"
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
+#include "cli/CommandLineValues.h"
+
 #include <sstream>
 #include <vector>
 
@@ -12,77 +11,15 @@ namespace osgrt::reference
 namespace
 {
 
-std::vector<std::string> split(const std::string& text, char separator)
-{
-    std::vector<std::string> parts;
-    std::string::size_type start = 0;
-    for (;;)
-    {
-        const std::string::size_type at = text.find(separator, start);
-        parts.push_back(text.substr(start, at == std::string::npos ? at : at - start));
-        if (at == std::string::npos) return parts;
-        start = at + 1;
-    }
-}
-
-bool parseWhole(const std::string& text, long& value)
-{
-    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return false;
-    errno = 0;
-    char* end = nullptr;
-    value = std::strtol(text.c_str(), &end, 10);
-    return errno == 0 && *end == '\0';
-}
-
-bool parseNumber(const std::string& text, double& value)
-{
-    if (text.empty()) return false;
-    errno = 0;
-    char* end = nullptr;
-    value = std::strtod(text.c_str(), &end);
-    return errno == 0 && *end == '\0' && std::isfinite(value);
-}
-
 bool parseSize(const std::string& text, CameraRequest& camera, std::string& error)
 {
-    const std::vector<std::string> parts = split(text, 'x');
-    long width = 0, height = 0;
-    if (parts.size() != 2 || !parseWhole(parts[0], width) || !parseWhole(parts[1], height) ||
-        width < 1 || height < 1 || width > ReferenceOptions::maxImageSize ||
-        height > ReferenceOptions::maxImageSize)
-    {
-        error = "bad --size '" + text + "': expected WIDTHxHEIGHT, each in 1.." +
-                std::to_string(ReferenceOptions::maxImageSize);
-        return false;
-    }
-    camera.width = int(width);
-    camera.height = int(height);
-    return true;
+    return cli::parseImageSize(text, 1, ReferenceOptions::maxImageSize, camera.width, camera.height,
+                               error);
 }
 
 bool parseCamera(const std::string& text, CameraRequest& camera, std::string& error)
 {
-    const std::vector<std::string> parts = split(text, ',');
-    double v[9];
-    bool numeric = parts.size() == 9;
-    for (std::size_t i = 0; numeric && i < 9; ++i)
-        numeric = parseNumber(parts[i], v[i]);
-    if (!numeric)
-    {
-        error = "bad --camera '" + text +
-                "': expected 9 comma-separated numbers ex,ey,ez,cx,cy,cz,ux,uy,uz";
-        return false;
-    }
-    camera.eye.set(v[0], v[1], v[2]);
-    camera.center.set(v[3], v[4], v[5]);
-    camera.up.set(v[6], v[7], v[8]);
-    osg::Vec3d look = camera.center - camera.eye, up = camera.up;
-    if (look.normalize() == 0.0 || up.normalize() == 0.0 || (look ^ up).length() < 1e-9)
-    {
-        error = "bad --camera '" + text +
-                "': eye equals centre, or the up vector is zero or parallel to the view";
-        return false;
-    }
+    if (!cli::parseCameraVectors(text, camera.eye, camera.center, camera.up, error)) return false;
     camera.home = false;
     return true;
 }
@@ -90,7 +27,7 @@ bool parseCamera(const std::string& text, CameraRequest& camera, std::string& er
 bool parseDepth(const std::string& text, int& depth, std::string& error)
 {
     long value = 0;
-    if (!parseWhole(text, value) || value > ReferenceOptions::maxDepthLimit)
+    if (!cli::parseWholeNumber(text, value) || value > ReferenceOptions::maxDepthLimit)
     {
         error = "bad --depth '" + text + "': expected a whole number in 0.." +
                 std::to_string(ReferenceOptions::maxDepthLimit);
