@@ -4,20 +4,23 @@ set(lit_quad "${PROJECT_SOURCE_DIR}/scenes/lit-quad.osgt")
 set(work "${CMAKE_CURRENT_BINARY_DIR}/work")
 set(system_libosg "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libosg.so.161")
 
+add_library(osgrt_test_full_viewport STATIC FullViewportViewer.cpp)
+target_link_libraries(osgrt_test_full_viewport PUBLIC osgRaytrace::headless)
+
 add_library(osgrt_test_image_pixels STATIC ImagePixels.cpp)
 target_link_libraries(osgrt_test_image_pixels PUBLIC osgRaytrace::osg)
 
 add_executable(texture_buffer_no_gl_errors texture_buffer_no_gl_errors.cpp)
-target_link_libraries(texture_buffer_no_gl_errors PRIVATE osgRaytrace::headless ${CMAKE_DL_LIBS})
+target_link_libraries(texture_buffer_no_gl_errors PRIVATE osgrt_test_full_viewport ${CMAKE_DL_LIBS})
 
 add_executable(gl_texture_buffer_constants_upstream gl_texture_buffer_constants_upstream.cpp)
 target_link_libraries(gl_texture_buffer_constants_upstream PRIVATE osgRaytrace::osg)
 
 add_executable(osmesa_context_follows_resize osmesa_context_follows_resize.cpp)
-target_link_libraries(osmesa_context_follows_resize PRIVATE osgRaytrace::headless)
+target_link_libraries(osmesa_context_follows_resize PRIVATE osgrt_test_full_viewport)
 
 add_executable(float_readback_keeps_values_outside_0_1 float_readback_keeps_values_outside_0_1.cpp)
-target_link_libraries(float_readback_keeps_values_outside_0_1 PRIVATE osgRaytrace::headless)
+target_link_libraries(float_readback_keeps_values_outside_0_1 PRIVATE osgrt_test_full_viewport)
 
 add_executable(image_foreground_check image_foreground_check.cpp)
 target_link_libraries(image_foreground_check PRIVATE osgrt_test_image_pixels)

@@ -3,8 +3,8 @@
 // GL_CLAMP_READ_COLOR would turn 2.5 into 1 and -0.5 into 0), so EXR screenshots keep
 // highlights brighter than white.
 
+#include "FullViewportViewer.h"
 #include "headless/FramebufferCapture.h"
-#include "headless/HeadlessViewer.h"
 
 #include <osg/Geometry>
 #include <osg/Program>
@@ -41,21 +41,15 @@ int main()
 {
     osgViewer::Viewer viewer;
     viewer.setSceneData(createQuadWritingUnclampedColour().get());
-    osgrt::HeadlessSettings settings;
-    settings.width = 8;
-    settings.height = 8;
     std::string error;
     osg::ref_ptr<osgrt::OSMesaGraphicsContext> context =
-        osgrt::setUpHeadlessViewer(viewer, settings, error);
+        osgrt::test::setUpFullViewportViewer(viewer, 8, 8, error);
     if (!context)
     {
         std::cout << "FAIL: " << error << std::endl;
         return 1;
     }
     osg::Camera* camera = viewer.getCamera();
-    camera->setProjectionMatrixAsOrtho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0);
-    camera->setViewMatrix(osg::Matrix::identity());
-    camera->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
     viewer.realize();
     viewer.frame();
 

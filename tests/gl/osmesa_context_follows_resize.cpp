@@ -3,8 +3,8 @@
 // read-back has the context's current size and every pixel the quad's colour: the colour buffer
 // was reallocated and rebound, and OSG's resize logic moved the viewport along.
 
+#include "FullViewportViewer.h"
 #include "headless/FramebufferCapture.h"
-#include "headless/HeadlessViewer.h"
 
 #include <osg/Geometry>
 #include <osgViewer/Viewer>
@@ -63,21 +63,14 @@ int main()
 {
     osgViewer::Viewer viewer;
     viewer.setSceneData(createFlatQuad().get());
-    osgrt::HeadlessSettings settings;
-    settings.width = 32;
-    settings.height = 8;
     std::string error;
     osg::ref_ptr<osgrt::OSMesaGraphicsContext> context =
-        osgrt::setUpHeadlessViewer(viewer, settings, error);
+        osgrt::test::setUpFullViewportViewer(viewer, 32, 8, error);
     if (!context)
     {
         std::cout << "FAIL: " << error << std::endl;
         return 1;
     }
-    osg::Camera* camera = viewer.getCamera();
-    camera->setProjectionMatrixAsOrtho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0);
-    camera->setViewMatrix(osg::Matrix::identity());
-    camera->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
     viewer.realize();
 
     bool pass = frameMatches(viewer, 32, 8);

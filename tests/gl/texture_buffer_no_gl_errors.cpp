@@ -10,10 +10,10 @@
 // --expect-osg-library PATH: the libosg this run must have loaded (e.g. Debian's, forced with
 // LD_LIBRARY_PATH); exits 77 (skipped) when PATH does not exist.
 
+#include "FullViewportViewer.h"
 #include "headless/FramebufferCapture.h"
 #include "headless/GLErrorCounter.h"
 #include "headless/GLInfo.h"
-#include "headless/HeadlessViewer.h"
 
 #include <osg/Geometry>
 #include <osg/Program>
@@ -154,22 +154,16 @@ int main(int argc, char** argv)
 
     osgViewer::Viewer viewer;
     viewer.setSceneData(createTexelFetchQuad().get());
-    osgrt::HeadlessSettings settings;
-    settings.width = imageWidth;
-    settings.height = imageHeight;
+    // One fragment per pixel over the whole viewport, so gl_FragCoord.x picks the texel.
     std::string error;
     osg::ref_ptr<osgrt::OSMesaGraphicsContext> context =
-        osgrt::setUpHeadlessViewer(viewer, settings, error);
+        osgrt::test::setUpFullViewportViewer(viewer, imageWidth, imageHeight, error);
     if (!context)
     {
         std::cout << "FAIL: " << error << std::endl;
         return 1;
     }
-    // One fragment per pixel over the whole viewport, so gl_FragCoord.x picks the texel.
     osg::Camera* camera = viewer.getCamera();
-    camera->setProjectionMatrixAsOrtho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0);
-    camera->setViewMatrix(osg::Matrix::identity());
-    camera->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
 
     viewer.realize();
     if (!viewer.isRealized() || !context->makeCurrent())
