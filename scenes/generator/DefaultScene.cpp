@@ -1,5 +1,6 @@
 #include "Scenes.h"
 
+#include "CornellRoom.h"
 #include "SceneBuilding.h"
 
 namespace osgrt::scenes
@@ -18,38 +19,10 @@ osg::ref_ptr<osg::Node> makeDefaultScene()
         "on the back wall (ReflectionCoefficient 0.85), a chrome sphere (0.7), a diffuse "
         "block and a checkered floor, lit by one point light with attenuation.");
 
-    const osg::Vec4 white(0.75f, 0.75f, 0.75f, 1.0f);
-    const osg::Vec4 red(0.7f, 0.12f, 0.1f, 1.0f);
-    const osg::Vec4 green(0.15f, 0.6f, 0.15f, 1.0f);
-    const osg::Vec4 noSpecular(0, 0, 0, 1);
-
     root->addChild(makePointLight(0, osg::Vec3(0.0f, 0.0f, 1.85f), osg::Vec4(1, 1, 1, 1), 1.0f,
                                   0.05f, 0.02f, *root->getOrCreateStateSet()));
 
-    // Walls face inwards (makeQuad faces along u x v). The box spans x,y in [-1,1] and z in [0,2].
-    osg::ref_ptr<osg::Geode> floor = makeObject(
-        "floor", makeQuad(osg::Vec3(-1, -1, 0), osg::Vec3(2, 0, 0), osg::Vec3(0, 2, 0), true, 16),
-        makeMaterial(osg::Vec4(1, 1, 1, 1), noSpecular, 0));
-    floor->getOrCreateStateSet()->setTextureAttributeAndModes(
-        0, makeCheckerTexture("floor-checker", 128, 8, osg::Vec3(0.85f, 0.85f, 0.8f),
-                              osg::Vec3(0.25f, 0.25f, 0.3f)));
-    root->addChild(floor);
-    root->addChild(makeObject(
-        "ceiling",
-        makeQuad(osg::Vec3(-1, -1, 2), osg::Vec3(0, 2, 0), osg::Vec3(2, 0, 0), false, 16),
-        makeMaterial(white, noSpecular, 0)));
-    root->addChild(
-        makeObject("back-wall",
-                   makeQuad(osg::Vec3(-1, 1, 0), osg::Vec3(2, 0, 0), osg::Vec3(0, 0, 2), false, 16),
-                   makeMaterial(white, noSpecular, 0)));
-    root->addChild(makeObject(
-        "left-wall",
-        makeQuad(osg::Vec3(-1, -1, 0), osg::Vec3(0, 2, 0), osg::Vec3(0, 0, 2), false, 16),
-        makeMaterial(red, noSpecular, 0)));
-    root->addChild(
-        makeObject("right-wall",
-                   makeQuad(osg::Vec3(1, -1, 0), osg::Vec3(0, 0, 2), osg::Vec3(0, 2, 0), false, 16),
-                   makeMaterial(green, noSpecular, 0)));
+    addCornellRoom(*root, true);
 
     // The mirror sits just in front of the back wall so the two never share depth.
     osg::ref_ptr<osg::Geode> mirror = makeObject(

@@ -174,6 +174,21 @@ osg::ref_ptr<osg::LightSource> makePointLight(int lightNum, const osg::Vec3& pos
     return source;
 }
 
+osg::ref_ptr<osg::LightSource> makeSpotLight(int lightNum, const osg::Vec3& position,
+                                             const osg::Vec3& direction, float cutoffDegrees,
+                                             float exponent, const osg::Vec4& diffuse,
+                                             float constant, float linear, float quadratic,
+                                             osg::StateSet& stateRoot)
+{
+    osg::ref_ptr<osg::LightSource> source =
+        makePointLight(lightNum, position, diffuse, constant, linear, quadratic, stateRoot);
+    osg::Light* light = source->getLight();
+    light->setDirection(direction);
+    light->setSpotCutoff(cutoffDegrees);
+    light->setSpotExponent(exponent);
+    return source;
+}
+
 osg::ref_ptr<osg::Texture2D> makeCheckerTexture(const std::string& name, int size, int cells,
                                                 const osg::Vec3& colourA, const osg::Vec3& colourB)
 {
@@ -196,6 +211,32 @@ osg::ref_ptr<osg::Texture2D> makeCheckerTexture(const std::string& name, int siz
     texture->setName(name);
     texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR);
     texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::NEAREST);
+    texture->setWrap(osg::Texture::WRAP_S, osg::Texture::REPEAT);
+    texture->setWrap(osg::Texture::WRAP_T, osg::Texture::REPEAT);
+    return texture;
+}
+
+osg::ref_ptr<osg::Texture2D> makeStripeTexture(const std::string& name, int size, int stripes,
+                                               const osg::Vec3& colourA, const osg::Vec3& colourB)
+{
+    osg::ref_ptr<osg::Image> image = new osg::Image;
+    image->allocateImage(size, size, 1, GL_RGB, GL_UNSIGNED_BYTE);
+    image->setInternalTextureFormat(GL_RGB8);
+    for (int t = 0; t < size; ++t)
+    {
+        for (int s = 0; s < size; ++s)
+        {
+            const osg::Vec3& c = (s * stripes / size) % 2 == 0 ? colourA : colourB;
+            unsigned char* p = image->data(s, t);
+            for (int i = 0; i < 3; ++i)
+                p[i] = (unsigned char)std::lround(osg::clampBetween(c[i], 0.0f, 1.0f) * 255.0f);
+        }
+    }
+    image->setFileName(name + ".rgb");
+    osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D(image);
+    texture->setName(name);
+    texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR);
+    texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::LINEAR);
     texture->setWrap(osg::Texture::WRAP_S, osg::Texture::REPEAT);
     texture->setWrap(osg::Texture::WRAP_T, osg::Texture::REPEAT);
     return texture;

@@ -47,8 +47,22 @@ osg::ref_ptr<osg::LightSource> makePointLight(int lightNum, const osg::Vec3& pos
                                               float linear, float quadratic,
                                               osg::StateSet& stateRoot);
 
+// A spot light: makePointLight's light narrowed to a cone of half-angle `cutoffDegrees`
+// around `direction`, falling off towards its edge with `exponent`.
+osg::ref_ptr<osg::LightSource> makeSpotLight(int lightNum, const osg::Vec3& position,
+                                             const osg::Vec3& direction, float cutoffDegrees,
+                                             float exponent, const osg::Vec4& diffuse,
+                                             float constant, float linear, float quadratic,
+                                             osg::StateSet& stateRoot);
+
 // A checkerboard RGB texture of `cells` x `cells` squares, generated (no image files).
 osg::ref_ptr<osg::Texture2D> makeCheckerTexture(const std::string& name, int size, int cells,
                                                 const osg::Vec3& colourA, const osg::Vec3& colourB);
+
+// An RGB texture of `stripes` vertical stripes (constant along t) alternating between the
+// two colours. Filtered LINEAR both ways, which is what docs/shading-model.md §4.4 models,
+// so pass 1 and the reflections sample it identically.
+osg::ref_ptr<osg::Texture2D> makeStripeTexture(const std::string& name, int size, int stripes,
+                                               const osg::Vec3& colourA, const osg::Vec3& colourB);
 
 } // namespace osgrt::scenes

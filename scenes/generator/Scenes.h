@@ -8,5 +8,10 @@ namespace osgrt::scenes
 {
 
 osg::ref_ptr<osg::Node> makeDefaultScene();
+osg::ref_ptr<osg::Node> makeCornellBoxScene();
+osg::ref_ptr<osg::Node> makeFacingMirrorsScene();
+osg::ref_ptr<osg::Node> makeCurvedMirrorTexturesScene();
+osg::ref_ptr<osg::Node> makeSixteenTexturesScene();
+osg::ref_ptr<osg::Node> makeSeveralLightsScene();
 
 } // namespace osgrt::scenes

@@ -20,6 +20,11 @@ int main(int argc, char** argv)
     const std::string outDir = argv[1];
     const std::vector<std::pair<std::string, std::function<osg::ref_ptr<osg::Node>()>>> scenes = {
         {"default", osgrt::scenes::makeDefaultScene},
+        {"cornell-box", osgrt::scenes::makeCornellBoxScene},
+        {"facing-mirrors", osgrt::scenes::makeFacingMirrorsScene},
+        {"curved-mirror-textures", osgrt::scenes::makeCurvedMirrorTexturesScene},
+        {"sixteen-textures", osgrt::scenes::makeSixteenTexturesScene},
+        {"several-lights", osgrt::scenes::makeSeveralLightsScene},
     };
 
     osg::ref_ptr<osgDB::Options> options = new osgDB::Options("WriteImageHint=IncludeData");

@@ -57,3 +57,23 @@ foreach(test
             "${scenes}/default.osgt" "${PROJECT_SOURCE_DIR}/shaders"
     NEEDS_FORK LABELS raytrace TIMEOUT 600)
 endforeach()
+
+# One test per bundled scene of the reflection scenes (scenes/README.md), each rendering its
+# scene through .raytrace against osgrt-reference plus the scene's own assertion. The scripts
+# source reference_comparison.sh from their own folder.
+foreach(test_and_scene
+    cornell_box_matches_reference:cornell-box
+    facing_mirrors_honour_depth_limit:facing-mirrors
+    curved_mirror_reflects_textures_like_reference:curved-mirror-textures
+    sixteen_textures_all_visible_in_mirror:sixteen-textures
+    several_lights_match_reference:several-lights)
+  string(REPLACE ":" ";" parts "${test_and_scene}")
+  list(GET parts 0 test)
+  list(GET parts 1 scene)
+  osgrt_add_test(NAME raytrace_${test}
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/${test}.sh"
+            $<TARGET_FILE:osgrt-render> $<TARGET_FILE:osgrt-reference>
+            $<TARGET_FILE:osgrt-compare> $<TARGET_FILE:masked_difference_check>
+            "${scenes}/${scene}.osgt" "${PROJECT_SOURCE_DIR}/shaders"
+    NEEDS_FORK LABELS raytrace TIMEOUT 600)
+endforeach()
