@@ -63,6 +63,17 @@ else()
   set(OSGRT_OSG_BINDIR "")
 endif()
 set(OSGRT_OSG_PLUGINDIR "${OSGRT_OSG_LIBDIR}/osgPlugins-${OPENSCENEGRAPH_VERSION}")
+
+# `cmake --install` puts the plugin where the fork's osgDB finds it without OSG_LIBRARY_PATH,
+# and the tools beside the fork's osgviewer. Against a system OSG it installs under
+# CMAKE_INSTALL_PREFIX instead of writing into the distribution's folders.
+if(OSGRT_HAVE_FORK)
+  set(OSGRT_INSTALL_PLUGINDIR "${OSGRT_OSG_PLUGINDIR}")
+  set(OSGRT_INSTALL_BINDIR "${OSGRT_OSG_BINDIR}")
+else()
+  set(OSGRT_INSTALL_PLUGINDIR "lib/osgPlugins-${OPENSCENEGRAPH_VERSION}")
+  set(OSGRT_INSTALL_BINDIR "bin")
+endif()
 message(STATUS "OpenSceneGraph ${OPENSCENEGRAPH_VERSION}: ${OSG_INCLUDE_DIR} (fork: ${OSGRT_HAVE_FORK})")
 
 # One imported target for the whole OSG the project builds against.
@@ -71,7 +82,9 @@ target_include_directories(osgrt_osg SYSTEM INTERFACE ${OPENSCENEGRAPH_INCLUDE_D
 target_link_libraries(osgrt_osg INTERFACE ${OPENSCENEGRAPH_LIBRARIES} ${OPENTHREADS_LIBRARIES})
 add_library(osgRaytrace::osg ALIAS osgrt_osg)
 
+# Binaries find the OSG they were built against, in the build tree and once installed.
 set(CMAKE_BUILD_RPATH "${OSGRT_OSG_LIBDIR}")
+set(CMAKE_INSTALL_RPATH "${OSGRT_OSG_LIBDIR}")
 
 # Project binaries land in one place so tests and docs can name them.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

@@ -16,3 +16,4 @@ target_link_libraries(osgdb_raytrace PRIVATE osgRaytrace::keys osgRaytrace::grap
 set_target_properties(osgdb_raytrace PROPERTIES
   PREFIX ""
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib/osgPlugins-${OPENSCENEGRAPH_VERSION}")
+install(TARGETS osgdb_raytrace LIBRARY DESTINATION "${OSGRT_INSTALL_PLUGINDIR}")

@@ -7,6 +7,8 @@ repo=$(cd "$(dirname "$0")/.." && pwd)
 build=${OSGRT_BUILD_DIR:-$repo/build}
 
 sh "$repo/tools/configure-and-build.sh"
+# Put osgdb_raytrace into the fork's osgPlugins-3.6.5, so plain `osgviewer x.raytrace` finds it.
+cmake --install "$build" >/dev/null
 mkdir -p "$repo/out"
 . "$build/osgrt-env.sh"
 # The camera frames the box from its open side, a little closer than the home view.
