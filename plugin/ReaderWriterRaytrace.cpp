@@ -81,6 +81,19 @@ public:
         osgrt::CollectOptions collectOptions;
         collectOptions.reflectRules = settings.reflectRules;
         const osgrt::CollectedScene collected = osgrt::collectScene(*model, collectOptions);
+        const osgrt::CollectStats& stats = collected.stats;
+        if (stats.trianglesDroppedNonFinite + stats.trianglesDroppedDegenerate +
+                stats.trianglesDroppedBadIndex >
+            0)
+        {
+            // The collector's summary with these counts is OSG_INFO; bad geometry deserves a
+            // notice that names the file.
+            OSG_NOTICE << "raytrace: '" << modelFile << "': dropped "
+                       << stats.trianglesDroppedNonFinite << " non-finite, "
+                       << stats.trianglesDroppedDegenerate << " degenerate and "
+                       << stats.trianglesDroppedBadIndex
+                       << " out-of-range triangles from the raytraced scene" << std::endl;
+        }
         if (collected.reflectiveDrawableCount() == 0)
         {
             OSG_NOTICE << "raytrace: no reflective object in '" << modelFile
