@@ -77,3 +77,44 @@ foreach(test_and_scene
             "${scenes}/${scene}.osgt" "${PROJECT_SOURCE_DIR}/shaders"
     NEEDS_FORK LABELS raytrace TIMEOUT 600)
 endforeach()
+
+# Bad input (tests/raytrace/data/: hand-written fixtures) and real sample models.
+add_executable(image_statistics_check image_statistics_check.cpp)
+target_include_directories(image_statistics_check PRIVATE
+  "${PROJECT_SOURCE_DIR}/tests/reference/image")
+target_link_libraries(image_statistics_check PRIVATE osgrt_reference_image)
+
+foreach(case missing-model not-a-scene empty-scene bad-geometry no-normals bad-options)
+  osgrt_add_test(NAME raytrace_bad_input_${case}
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/bad_input_is_named_and_survived.sh" ${case}
+            $<TARGET_FILE:osgrt-render> $<TARGET_FILE:osgrt-reference>
+            $<TARGET_FILE:osgrt-compare> $<TARGET_FILE:masked_difference_check>
+            $<TARGET_FILE:image_statistics_check> "${CMAKE_CURRENT_SOURCE_DIR}/data" "${scenes}"
+    NEEDS_FORK LABELS raytrace)
+endforeach()
+
+# Real models ($OSGRT_SHARED_DATA; skipped without it): name, reflect= rule, the fraction of
+# mirror pixels allowed off the reference (see the script), and a camera where the home view
+# shows too little (the glider's is edge-on).
+foreach(model
+    "cow|*:0.5|0.01"
+    "dumptruck|dumptruck.osg:0.6|0.04"
+    "glider|glider*:0.4|0.01|-1.6,-1.2,1.6,0.2,0,0,0,0,1")
+  string(REPLACE "|" ";" parts "${model}")
+  list(GET parts 0 name)
+  list(SUBLIST parts 1 -1 arguments)
+  osgrt_add_test(NAME raytrace_sample_model_${name}_reflects_like_reference
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/sample_models_reflect_like_reference.sh"
+            $<TARGET_FILE:osgrt-render> $<TARGET_FILE:osgrt-reference>
+            $<TARGET_FILE:masked_difference_check> $<TARGET_FILE:image_statistics_check>
+            "${name}.osgt" ${arguments}
+    NEEDS_FORK LABELS raytrace)
+endforeach()
+
+# The fork's osgviewer under Xvfb (skipped without Xvfb or xdotool).
+osgrt_add_test(NAME raytrace_osgviewer_shows_mirrors_under_xvfb
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/osgviewer_shows_mirrors_under_xvfb.sh"
+          $<TARGET_FILE:osgrt-render> $<TARGET_FILE:osgrt-reference>
+          $<TARGET_FILE:masked_difference_check> $<TARGET_FILE:image_statistics_check>
+          "${scenes}"
+  NEEDS_FORK LABELS raytrace TIMEOUT 200)
