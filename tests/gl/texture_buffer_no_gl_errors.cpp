@@ -48,7 +48,7 @@ std::string realPath(const std::string& path)
 }
 
 // Looked up by name rather than by &osgGetVersion, which a non-PIE build could resolve to a PLT
-// stub inside this executable.
+// entry inside this executable.
 std::string loadedOsgLibrary()
 {
     void* symbol = dlsym(RTLD_DEFAULT, "osgGetVersion");
