@@ -41,4 +41,30 @@ void addCornellRoom(osg::Group& root, bool checkeredFloor)
                    makeMaterial(green, noSpecular, 0)));
 }
 
+osg::ref_ptr<osg::LightSource> makeCeilingLight(osg::StateSet& stateRoot)
+{
+    return makePointLight(0, osg::Vec3(0.0f, 0.0f, 1.85f), osg::Vec4(1, 1, 1, 1), 1.0f, 0.05f,
+                          0.02f, stateRoot);
+}
+
+osg::ref_ptr<osg::Geode> makeBackWallMirror()
+{
+    // Just in front of the back wall, so the two never share depth.
+    osg::ref_ptr<osg::Geode> mirror = makeObject(
+        "mirror",
+        makeQuad(osg::Vec3(-0.8f, 0.98f, 0.3f), osg::Vec3(1.1f, 0, 0), osg::Vec3(0, 0, 1.4f)),
+        makeMaterial(osg::Vec4(0.1f, 0.1f, 0.1f, 1), osg::Vec4(0.8f, 0.8f, 0.8f, 1), 96));
+    setReflectionCoefficient(*mirror, 0.85f);
+    return mirror;
+}
+
+osg::ref_ptr<osg::Geode> makeChromeSphere(const osg::Vec3& centre, float radius)
+{
+    osg::ref_ptr<osg::Geode> sphere =
+        makeObject("chrome-sphere", makeSphere(centre, radius, 48, 24),
+                   makeMaterial(osg::Vec4(0.2f, 0.2f, 0.22f, 1), osg::Vec4(1, 1, 1, 1), 128));
+    setReflectionCoefficient(*sphere, 0.7f);
+    return sphere;
+}
+
 } // namespace osgrt::scenes
