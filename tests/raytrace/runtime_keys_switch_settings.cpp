@@ -61,8 +61,9 @@ int main(int argc, char** argv)
         std::cerr << "usage: runtime_keys_switch_settings SCENE.raytrace\n";
         return 2;
     }
-    osg::ref_ptr<osg::Node> root =
-        osgDB::readRefNodeFile(argv[1], new osgDB::Options("mode=fixed-reflective depth=2"));
+    // readRefNodeFile does not take a reference to the options: hold them here.
+    osg::ref_ptr<osgDB::Options> options = new osgDB::Options("mode=fixed-reflective depth=2");
+    osg::ref_ptr<osg::Node> root = osgDB::readRefNodeFile(argv[1], options.get());
     if (!root)
     {
         std::cout << "FAIL: cannot load " << argv[1] << "\n";
