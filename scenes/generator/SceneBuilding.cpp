@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace osgrt::scenes
 {
@@ -189,8 +190,15 @@ osg::ref_ptr<osg::LightSource> makeSpotLight(int lightNum, const osg::Vec3& posi
     return source;
 }
 
-osg::ref_ptr<osg::Texture2D> makeCheckerTexture(const std::string& name, int size, int cells,
-                                                const osg::Vec3& colourA, const osg::Vec3& colourB)
+namespace
+{
+
+// An RGB texture of two colours, colourA where useA(s, t) holds, repeating in both directions.
+osg::ref_ptr<osg::Texture2D> makeTwoColourTexture(const std::string& name, int size,
+                                                  const std::function<bool(int, int)>& useA,
+                                                  const osg::Vec3& colourA,
+                                                  const osg::Vec3& colourB,
+                                                  osg::Texture::FilterMode magFilter)
 {
     osg::ref_ptr<osg::Image> image = new osg::Image;
     image->allocateImage(size, size, 1, GL_RGB, GL_UNSIGNED_BYTE);
@@ -199,8 +207,7 @@ osg::ref_ptr<osg::Texture2D> makeCheckerTexture(const std::string& name, int siz
     {
         for (int s = 0; s < size; ++s)
         {
-            const bool a = ((s * cells / size) + (t * cells / size)) % 2 == 0;
-            const osg::Vec3& c = a ? colourA : colourB;
+            const osg::Vec3& c = useA(s, t) ? colourA : colourB;
             unsigned char* p = image->data(s, t);
             for (int i = 0; i < 3; ++i)
                 p[i] = (unsigned char)std::lround(osg::clampBetween(c[i], 0.0f, 1.0f) * 255.0f);
@@ -210,36 +217,29 @@ osg::ref_ptr<osg::Texture2D> makeCheckerTexture(const std::string& name, int siz
     osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D(image);
     texture->setName(name);
     texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR);
-    texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::NEAREST);
+    texture->setFilter(osg::Texture::MAG_FILTER, magFilter);
     texture->setWrap(osg::Texture::WRAP_S, osg::Texture::REPEAT);
     texture->setWrap(osg::Texture::WRAP_T, osg::Texture::REPEAT);
     return texture;
 }
 
+} // namespace
+
+osg::ref_ptr<osg::Texture2D> makeCheckerTexture(const std::string& name, int size, int cells,
+                                                const osg::Vec3& colourA, const osg::Vec3& colourB)
+{
+    return makeTwoColourTexture(
+        name, size,
+        [=](int s, int t) { return ((s * cells / size) + (t * cells / size)) % 2 == 0; }, colourA,
+        colourB, osg::Texture::NEAREST);
+}
+
 osg::ref_ptr<osg::Texture2D> makeStripeTexture(const std::string& name, int size, int stripes,
                                                const osg::Vec3& colourA, const osg::Vec3& colourB)
 {
-    osg::ref_ptr<osg::Image> image = new osg::Image;
-    image->allocateImage(size, size, 1, GL_RGB, GL_UNSIGNED_BYTE);
-    image->setInternalTextureFormat(GL_RGB8);
-    for (int t = 0; t < size; ++t)
-    {
-        for (int s = 0; s < size; ++s)
-        {
-            const osg::Vec3& c = (s * stripes / size) % 2 == 0 ? colourA : colourB;
-            unsigned char* p = image->data(s, t);
-            for (int i = 0; i < 3; ++i)
-                p[i] = (unsigned char)std::lround(osg::clampBetween(c[i], 0.0f, 1.0f) * 255.0f);
-        }
-    }
-    image->setFileName(name + ".rgb");
-    osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D(image);
-    texture->setName(name);
-    texture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR);
-    texture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::LINEAR);
-    texture->setWrap(osg::Texture::WRAP_S, osg::Texture::REPEAT);
-    texture->setWrap(osg::Texture::WRAP_T, osg::Texture::REPEAT);
-    return texture;
+    return makeTwoColourTexture(
+        name, size, [=](int s, int) { return (s * stripes / size) % 2 == 0; }, colourA, colourB,
+        osg::Texture::LINEAR);
 }
 
 } // namespace osgrt::scenes
