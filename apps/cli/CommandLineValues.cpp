@@ -94,4 +94,36 @@ bool parseCameraVectors(const std::string& text, osg::Vec3d& eye, osg::Vec3d& ce
     return true;
 }
 
+bool takeSceneArgument(const std::string& argument, std::string& sceneFile, std::string& error)
+{
+    if (argument.size() > 1 && argument[0] == '-')
+    {
+        error = "unknown option '" + argument + "'";
+        return false;
+    }
+    if (!sceneFile.empty())
+    {
+        error = "more than one scene file given ('" + sceneFile + "' and '" + argument + "')";
+        return false;
+    }
+    sceneFile = argument;
+    return true;
+}
+
+bool checkSceneAndCamera(const std::string& sceneFile, bool cameraGiven, bool homeGiven,
+                         std::string& error)
+{
+    if (cameraGiven && homeGiven)
+    {
+        error = "--camera and --home exclude each other";
+        return false;
+    }
+    if (sceneFile.empty())
+    {
+        error = "no scene FILE given";
+        return false;
+    }
+    return true;
+}
+
 } // namespace osgrt::cli

@@ -29,6 +29,14 @@ bool parseImageSize(const std::string& text, int minSize, int maxSize, int& widt
 bool parseCameraVectors(const std::string& text, osg::Vec3d& eye, osg::Vec3d& center,
                         osg::Vec3d& up, std::string& error);
 
+/** Handles an argument that no option of the tool claimed: the first plain word names the scene;
+ * an unknown -option or a second plain word is an error.*/
+bool takeSceneArgument(const std::string& argument, std::string& sceneFile, std::string& error);
+
+/** After all arguments: a scene must be named, and --camera and --home exclude each other.*/
+bool checkSceneAndCamera(const std::string& sceneFile, bool cameraGiven, bool homeGiven,
+                         std::string& error);
+
 } // namespace osgrt::cli
 
 #endif

@@ -113,33 +113,14 @@ ParseResult parseRenderOptions(int argc, char** argv, RenderOptions& options, st
         {
             options.strict = true;
         }
-        else if (argument.size() > 1 && argument[0] == '-')
+        else if (!cli::takeSceneArgument(argument, options.sceneFile, error))
         {
-            error = "unknown option '" + argument + "'";
-            return ParseResult::Invalid;
-        }
-        else if (options.sceneFile.empty())
-        {
-            options.sceneFile = argument;
-        }
-        else
-        {
-            error = "more than one scene file given ('" + options.sceneFile + "' and '" + argument +
-                    "')";
             return ParseResult::Invalid;
         }
     }
 
-    if (cameraGiven && homeGiven)
-    {
-        error = "--camera and --home exclude each other";
+    if (!cli::checkSceneAndCamera(options.sceneFile, cameraGiven, homeGiven, error))
         return ParseResult::Invalid;
-    }
-    if (options.sceneFile.empty())
-    {
-        error = "no scene FILE given";
-        return ParseResult::Invalid;
-    }
     return ParseResult::Run;
 }
 

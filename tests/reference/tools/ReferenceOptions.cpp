@@ -89,33 +89,14 @@ ReferenceParse parseReferenceOptions(int argc, char** argv, ReferenceOptions& op
             if (!value(text) || !parseDepth(text, options.maxDepth, error))
                 return ReferenceParse::Invalid;
         }
-        else if (argument.size() > 1 && argument[0] == '-')
+        else if (!cli::takeSceneArgument(argument, options.sceneFile, error))
         {
-            error = "unknown option '" + argument + "'";
-            return ReferenceParse::Invalid;
-        }
-        else if (options.sceneFile.empty())
-        {
-            options.sceneFile = argument;
-        }
-        else
-        {
-            error = "more than one scene file given ('" + options.sceneFile + "' and '" + argument +
-                    "')";
             return ReferenceParse::Invalid;
         }
     }
 
-    if (cameraGiven && homeGiven)
-    {
-        error = "--camera and --home exclude each other";
+    if (!cli::checkSceneAndCamera(options.sceneFile, cameraGiven, homeGiven, error))
         return ReferenceParse::Invalid;
-    }
-    if (options.sceneFile.empty())
-    {
-        error = "no scene FILE given";
-        return ReferenceParse::Invalid;
-    }
     if (options.outputFile.empty())
     {
         error = "no output given (-o out.exr)";
