@@ -14,6 +14,7 @@ PACKAGES="
 
   libosmesa6-dev libegl-dev
   xvfb xauth xdotool clang-format
+  clang libclang-rt-14-dev llvm libembree-dev python3-matplotlib python3-numpy
   libopenscenegraph-dev openscenegraph
 "
 
