@@ -1,5 +1,6 @@
 # Stage 2, "pack": CollectedScene -> buffer textures in the layout of shaders/scene_layout.glsl.
 add_library(osgrt_pack STATIC
+  BaldwinWeberTransform.cpp
   ImageToRGBA8.cpp
   LayoutWriters.cpp
   MaterialTable.cpp
