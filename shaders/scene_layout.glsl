@@ -16,7 +16,7 @@
 //
 //   sampler                  format   contents (slot index -> value)
 //   osgrt_sceneRecords       RGBA32F  lights | materials | drawables | textures (records below)
-//   osgrt_trianglePositions  RGBA32F  3 slots per triangle: 3*t + v = vertex v of triangle t
+//   osgrt_trianglePositions  RGBA32F  per triangle: 3 vertices, or 4 slots of Baldwin-Weber rows
 //   osgrt_triangleNormals    RGBA32F  3 slots per triangle: 3*t + v = unit normal, w = 0
 //   osgrt_vertexTexCoords    RGBA32F  2 texcoords per slot, textured drawables only
 //   osgrt_vertexColors       RGBA32F  1 colour per slot, drawables with vertex colours only
@@ -83,9 +83,27 @@
 //   osg::Image are stored once even when two directory entries (different wrap/filter) use them.
 //
 // --- osgrt_trianglePositions ----------------------------------------------------------------
+//   Two layouts, chosen when the scene is packed (the intersection method decides) and told to
+//   the shader by the uniform osgrt_triangleLayout:
+//
+//   OSGRT_TRIANGLE_LAYOUT_VERTICES (0), read by the barycentric, geometric, Moller-Trumbore and
+//   watertight tests:                                               [OSGRT_SLOTS_PER_TRIANGLE]
 //   slot 3*t + v: rebased position of vertex v (0, 1, 2) of triangle t, counter-clockwise about
 //   the front face; w of vertex 0 = int index of the triangle's drawable, w of vertices 1 and 2
 //   = 0. 48 bytes per triangle.
+//
+//   OSGRT_TRIANGLE_LAYOUT_BALDWIN_WEBER (1), read by intersectBaldwinWeber:
+//                                                     [OSGRT_BALDWIN_WEBER_SLOTS_PER_TRIANGLE]
+//   slot 4*t + r (r = 0, 1, 2): row r of triangle t's transform M from rebased world space to
+//   triangle space, M p = (row_r.xyz . p + row_r.w)_r: vertex 0 maps to (0, 0, 0), vertex 1 to
+//   (1, 0, 0), vertex 2 to (0, 1, 0) and n = (v1 - v0) x (v2 - v0) to (0, 0, 1). Computed in
+//   double from the rebased double vertices, rounded to float once
+//   (plugin/pack/BaldwinWeberTransform.h). row_2.xyz = n / |n|^2: normalised, it is the
+//   geometric normal, oriented like the vertex layout's cross product. All zero for a
+//   degenerate triangle (never hit).
+//   slot 4*t + 3: int index of the triangle's drawable, 0, 0, 0.
+//   64 bytes per triangle. The vertices themselves are not stored: nothing after the hit needs
+//   them (the normal comes from row 2, the weights from the intersection).
 //
 // --- osgrt_triangleNormals ------------------------------------------------------------------
 //   slot 3*t + v: unit world normal of vertex v of triangle t, w = 0. 48 bytes per triangle.
@@ -107,8 +125,9 @@
 //   LUMINANCE_ALPHA -> (L,L,L,A), ALPHA -> (0,0,0,A), RED -> (R,0,0,1), RG -> (R,G,0,1),
 //   RGB/BGR -> (R,G,B,1). 4 bytes per texel.
 //
-// Bytes per triangle: 96 untextured, 120 textured, +48 with vertex colours; plus 64 per
-// drawable, 96 per distinct material, 112 per light, 48 + 4 * width * height per texture.
+// Bytes per triangle: 96 untextured, 120 textured, +48 with vertex colours (the Baldwin-Weber
+// layout adds 16 to each); plus 64 per drawable, 96 per distinct material, 112 per light,
+// 48 + 4 * width * height per texture.
 // ============================================================================================
 
 // Record sizes and field slots (must equal plugin/pack/SceneLayout.h; the test
@@ -119,6 +138,9 @@ const int OSGRT_DRAWABLE_SLOTS = 4;
 const int OSGRT_TEXTURE_SLOTS = 3;
 const int OSGRT_SLOTS_PER_TRIANGLE = 3;
 const int OSGRT_TEXCOORDS_PER_SLOT = 2;
+const int OSGRT_BALDWIN_WEBER_SLOTS_PER_TRIANGLE = 4;
+const int OSGRT_TRIANGLE_LAYOUT_VERTICES = 0;
+const int OSGRT_TRIANGLE_LAYOUT_BALDWIN_WEBER = 1;
 
 const int OSGRT_LIGHT_FLAG_EYE_RELATIVE = 1;
 const int OSGRT_DRAWABLE_FLAG_LIGHTING = 1;
@@ -160,6 +182,8 @@ uniform int osgrt_triangleCount;
 uniform int osgrt_materialRecordsStart;
 uniform int osgrt_drawableRecordsStart;
 uniform int osgrt_textureRecordsStart;
+/// What osgrt_trianglePositions holds: OSGRT_TRIANGLE_LAYOUT_VERTICES or _BALDWIN_WEBER.
+uniform int osgrt_triangleLayout;
 /// Float rounding of the rebasing origin (see "Coordinates are REBASED" above).
 uniform vec3 osgrt_sceneOrigin;
 
@@ -288,6 +312,7 @@ SceneDrawable fetchDrawable(int index)
     return drawable;
 }
 
+/// The vertices and drawable of a triangle; the vertex layout only.
 SceneTriangle fetchTriangle(int index)
 {
     int base = index * OSGRT_SLOTS_PER_TRIANGLE;
@@ -298,6 +323,44 @@ SceneTriangle fetchTriangle(int index)
     triangle.position2 = texelFetch(osgrt_trianglePositions, base + 2).xyz;
     triangle.drawableIndex = floatBitsToInt(vertex0.w);
     return triangle;
+}
+
+bool osgrt_baldwinWeberLayout()
+{
+    return osgrt_triangleLayout == OSGRT_TRIANGLE_LAYOUT_BALDWIN_WEBER;
+}
+
+/// The transform rows of a triangle; the Baldwin-Weber layout only.
+void fetchBaldwinWeberRows(int index, out vec4 row0, out vec4 row1, out vec4 row2)
+{
+    int base = index * OSGRT_BALDWIN_WEBER_SLOTS_PER_TRIANGLE;
+    row0 = texelFetch(osgrt_trianglePositions, base);
+    row1 = texelFetch(osgrt_trianglePositions, base + 1);
+    row2 = texelFetch(osgrt_trianglePositions, base + 2);
+}
+
+/// The index of the drawable a triangle belongs to, in either layout.
+int fetchTriangleDrawableIndex(int index)
+{
+    if (osgrt_baldwinWeberLayout())
+    {
+        int slot = index * OSGRT_BALDWIN_WEBER_SLOTS_PER_TRIANGLE + 3;
+        return floatBitsToInt(texelFetch(osgrt_trianglePositions, slot).x);
+    }
+    return floatBitsToInt(texelFetch(osgrt_trianglePositions, index * OSGRT_SLOTS_PER_TRIANGLE).w);
+}
+
+/// Unit geometric normal of a triangle, normalize((v1 - v0) x (v2 - v0)), in either layout.
+vec3 fetchTriangleGeometricNormal(int index)
+{
+    if (osgrt_baldwinWeberLayout())
+    {
+        int slot = index * OSGRT_BALDWIN_WEBER_SLOTS_PER_TRIANGLE + 2;
+        return normalize(texelFetch(osgrt_trianglePositions, slot).xyz);
+    }
+    SceneTriangle triangle = fetchTriangle(index);
+    return normalize(cross(triangle.position1 - triangle.position0,
+                           triangle.position2 - triangle.position0));
 }
 
 /// Unit normal of vertex `vertex` (0..2) of triangle `triangle`.

@@ -7,7 +7,10 @@
 /// Bounce limit (docs/shading-model.md §5 maxDepth; 0 = no reflections). At most
 /// OSGRT_MAX_BOUNCES, the loop bound GLSL needs to be constant.
 uniform int osgrt_maxDepth;
-/// 0: intersectBarycentric, 1: intersectGeometric (switchable at run time).
+/// The ray/triangle test, in the order of options/RaytraceOptions.h allIntersectionMethods():
+/// 0 barycentric, 1 geometric, 2 Moller-Trumbore, 3 watertight (switchable at run time, all
+/// read the vertex layout), 4 Baldwin-Weber (needs the scene packed with its rows: the layout
+/// uniform osgrt_triangleLayout, not this one, selects it; see intersectTriangle).
 uniform int osgrt_intersectionMethod;
 /// §5.2: epsilon = 2^-16 * the largest |coordinate| of the scene, computed on the CPU.
 uniform float osgrt_rayEpsilon;
@@ -15,7 +18,11 @@ uniform float osgrt_rayEpsilon;
 uniform vec4 osgrt_backgroundColor;
 
 const int OSGRT_MAX_BOUNCES = 8;
+const int OSGRT_METHOD_BARYCENTRIC = 0;
 const int OSGRT_METHOD_GEOMETRIC = 1;
+const int OSGRT_METHOD_MOLLER_TRUMBORE = 2;
+const int OSGRT_METHOD_WATERTIGHT = 3;
+const int OSGRT_METHOD_BALDWIN_WEBER = 4;
 
 struct RayHit
 {
@@ -25,9 +32,26 @@ struct RayHit
     vec2 st;
 };
 
-bool intersectTriangle(vec3 origin, vec3 direction, SceneTriangle triangle, float tMax,
-                       out float t, out vec2 st)
+/// The one ray/triangle entry point of the tracer: triangle `index` of the packed scene with the
+/// selected test, under intersection.glsl's contract (0 < t < tMax, either face, st = weights of
+/// vertices 1 and 2). A scene packed with Baldwin-Weber rows holds no vertices, so its layout
+/// alone decides the test; otherwise the method uniform picks one of the four vertex tests.
+bool intersectTriangle(vec3 origin, vec3 direction, int index, float tMax, out float t,
+                       out vec2 st)
 {
+    if (osgrt_baldwinWeberLayout())
+    {
+        vec4 row0, row1, row2;
+        fetchBaldwinWeberRows(index, row0, row1, row2);
+        return intersectBaldwinWeber(origin, direction, row0, row1, row2, tMax, t, st);
+    }
+    SceneTriangle triangle = fetchTriangle(index);
+    if (osgrt_intersectionMethod == OSGRT_METHOD_WATERTIGHT)
+        return intersectWatertight(origin, direction, triangle.position0, triangle.position1,
+                                   triangle.position2, tMax, t, st);
+    if (osgrt_intersectionMethod == OSGRT_METHOD_MOLLER_TRUMBORE)
+        return intersectMollerTrumbore(origin, direction, triangle.position0, triangle.position1,
+                                       triangle.position2, tMax, t, st);
     if (osgrt_intersectionMethod == OSGRT_METHOD_GEOMETRIC)
         return intersectGeometric(origin, direction, triangle.position0, triangle.position1,
                                   triangle.position2, tMax, t, st);
@@ -53,7 +77,7 @@ bool closestHit(vec3 origin, vec3 direction, out RayHit hit)
         {
             float t;
             vec2 st;
-            if (intersectTriangle(origin, direction, fetchTriangle(i), hit.t, t, st))
+            if (intersectTriangle(origin, direction, i, hit.t, t, st))
             {
                 hit.t = t;
                 hit.triangle = i;
@@ -67,14 +91,13 @@ bool closestHit(vec3 origin, vec3 direction, out RayHit hit)
 /// The surface a ray hit, interpolated as §3 says; also returns the geometric normal.
 SurfacePoint surfaceAtHit(RayHit hit, vec3 origin, vec3 direction, out vec3 geometricNormal)
 {
-    SceneTriangle triangle = fetchTriangle(hit.triangle);
-    SceneDrawable drawable = fetchDrawable(triangle.drawableIndex);
+    int drawableIndex = fetchTriangleDrawableIndex(hit.triangle);
+    SceneDrawable drawable = fetchDrawable(drawableIndex);
     vec3 w = vec3(1.0 - hit.st.x - hit.st.y, hit.st.x, hit.st.y);
-    geometricNormal = normalize(cross(triangle.position1 - triangle.position0,
-                                      triangle.position2 - triangle.position0));
+    geometricNormal = fetchTriangleGeometricNormal(hit.triangle);
 
     SurfacePoint point;
-    point.drawable = triangle.drawableIndex;
+    point.drawable = drawableIndex;
     point.position = origin + hit.t * direction;
     vec3 normal = w.x * fetchVertexNormal(hit.triangle, 0) +
                   w.y * fetchVertexNormal(hit.triangle, 1) +

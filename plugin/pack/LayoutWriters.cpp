@@ -1,5 +1,6 @@
 #include "pack/LayoutWriters.h"
 
+#include "pack/BaldwinWeberTransform.h"
 #include "pack/FloatSlots.h"
 #include "pack/ImageToRGBA8.h"
 #include "pack/SceneLayout.h"
@@ -24,6 +25,25 @@ std::int32_t drawableFlags(const CollectedDrawable& drawable)
            (drawable.twoSidedLighting ? layout::drawable::flagTwoSided : 0) |
            (drawable.normalsGenerated ? layout::drawable::flagNormalsGenerated : 0) |
            (drawable.texGen.valid() ? layout::drawable::flagTexGen : 0);
+}
+
+/// The Baldwin-Weber layout of one drawable's triangles: rows 0..2 of each triangle's transform
+/// in its first three slots, the drawable index in the fourth. The rows act on rebased
+/// coordinates; the vertices are rebased in double before the transform is computed, so the
+/// rows are rounded to float once.
+void writeBaldwinWeberRows(const CollectedDrawable& drawable, std::int32_t drawableIndex,
+                           const osg::Vec3d& origin, FloatSlotWriter& out)
+{
+    const std::size_t slots = layout::baldwinWeberSlotsPerTriangle;
+    for (std::size_t t = 0; 3 * t + 2 < drawable.positions.size(); ++t)
+    {
+        const BaldwinWeberRows rows = baldwinWeberRows(drawable.positions[3 * t] - origin,
+                                                       drawable.positions[3 * t + 1] - origin,
+                                                       drawable.positions[3 * t + 2] - origin);
+        for (std::size_t row = 0; row < 3; ++row)
+            out.set(slots * t + row, rows.row[row]);
+        out.setInts(slots * t + 3, drawableIndex, 0, 0, 0);
+    }
 }
 
 } // namespace
@@ -120,15 +140,21 @@ void writeVertices(const CollectedScene& scene, const ScenePlan& plan, PackedSce
     {
         const CollectedDrawable& drawable = scene.drawables[d];
         const DrawablePlan& entry = plan.drawables[d];
+        const bool rows = plan.triangleLayout == TriangleLayout::BaldwinWeberRows;
         const float drawableIndex = intBitsToFloat(std::int32_t(d));
-        FloatSlotWriter positionOut(positions + 4 * layout::slotsPerTriangle *
-                                                    std::size_t(entry.firstTriangle));
+        FloatSlotWriter positionOut(positions +
+                                    4 * std::size_t(positionSlotsPerTriangle(plan.triangleLayout)) *
+                                        std::size_t(entry.firstTriangle));
         FloatSlotWriter normalOut(normals +
                                   4 * layout::slotsPerTriangle * std::size_t(entry.firstTriangle));
+        if (rows) writeBaldwinWeberRows(drawable, std::int32_t(d), plan.origin, positionOut);
         for (std::size_t v = 0; v < drawable.positions.size(); ++v)
         {
-            const osg::Vec3f p = rebase(drawable.positions[v], plan.origin);
-            positionOut.set(v, p.x(), p.y(), p.z(), v % 3 == 0 ? drawableIndex : 0.f);
+            if (!rows)
+            {
+                const osg::Vec3f p = rebase(drawable.positions[v], plan.origin);
+                positionOut.set(v, p.x(), p.y(), p.z(), v % 3 == 0 ? drawableIndex : 0.f);
+            }
             // Collect always gives one normal per vertex; a zero normal is the safe stand-in.
             const osg::Vec3d n = v < drawable.normals.size() ? drawable.normals[v] : osg::Vec3d();
             normalOut.set(v, float(n.x()), float(n.y()), float(n.z()), 0.f);

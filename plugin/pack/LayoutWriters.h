@@ -16,7 +16,8 @@ void writeLights(const CollectedScene& scene, const osg::Vec3d& origin, float* r
 void writeMaterials(const MaterialTable& table, float* records);
 void writeDrawables(const CollectedScene& scene, const ScenePlan& plan, float* records);
 void writeTextureDirectory(const TextureTable& table, float* records);
-/// Positions, normals, texcoords and colours, into the four vertex buffers of `packed`.
+/// Positions (or the Baldwin-Weber rows, as plan.triangleLayout says), normals, texcoords and
+/// colours, into the four vertex buffers of `packed`.
 void writeVertices(const CollectedScene& scene, const ScenePlan& plan, PackedScene& packed);
 /// Every distinct image, converted to RGBA8 at its texel offset.
 void writeTexels(const TextureTable& table, PackedBuffer& texels);

@@ -52,7 +52,10 @@ std::string PackStats::report() const
     line(out, "texture directory", textureDirectoryBytes,
          std::to_string(textures) + " textures, " + std::to_string(texturesShared) +
              " drawables reuse one, " + std::to_string(texturesRejected) + " rejected");
-    line(out, "positions", positionBytes, "3 vertices per triangle");
+    line(out, "positions", positionBytes,
+         triangleLayout == TriangleLayout::BaldwinWeberRows
+             ? "Baldwin-Weber rows and drawable index, 64 per triangle"
+             : "3 vertices per triangle, 48 per triangle");
     line(out, "normals", normalBytes, "3 per triangle");
     line(out, "texcoords", texCoordBytes, "textured triangles only");
     line(out, "vertex colours", colorBytes, "coloured triangles only");

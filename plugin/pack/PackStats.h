@@ -1,6 +1,8 @@
 #ifndef OSGRT_PACK_PACKSTATS_H
 #define OSGRT_PACK_PACKSTATS_H
 
+#include "pack/TriangleLayout.h"
+
 #include <cstddef>
 #include <string>
 
@@ -27,6 +29,8 @@ struct PackStats
     unsigned int textureImages = 0;
     unsigned int texturesRejected = 0;
     std::size_t texels = 0;
+    /// What the positions block holds; it sets positionBytes per triangle (48 or 64).
+    TriangleLayout triangleLayout = TriangleLayout::Vertices;
 
     std::size_t lightBytes = 0;
     std::size_t materialBytes = 0;

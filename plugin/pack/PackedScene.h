@@ -2,6 +2,7 @@
 #define OSGRT_PACK_PACKEDSCENE_H
 
 #include "pack/PackStats.h"
+#include "pack/TriangleLayout.h"
 
 #include <osg/Image>
 #include <osg/TextureBuffer>
@@ -48,6 +49,8 @@ struct PackedScene
     int materialRecordsStart = 0;
     int drawableRecordsStart = 0;
     int textureRecordsStart = 0;
+    /// What osgrt_trianglePositions holds (the osgrt_triangleLayout uniform).
+    TriangleLayout triangleLayout = TriangleLayout::Vertices;
 
     /// The rebasing origin in double: packed positions are float(world - origin). A consumer
     /// that needs more than the float uniform gives composes it into matrices in double.

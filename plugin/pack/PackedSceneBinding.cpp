@@ -21,14 +21,16 @@ void bindPackedScene(const PackedScene& packed, osg::StateSet& stateSet, unsigne
     {
         const char* name;
         int value;
-    } counts[] = {{layout::uniform::lightCount, packed.lightCount},
-                  {layout::uniform::materialCount, packed.materialCount},
-                  {layout::uniform::drawableCount, packed.drawableCount},
-                  {layout::uniform::textureCount, packed.textureCount},
-                  {layout::uniform::triangleCount, packed.triangleCount},
-                  {layout::uniform::materialRecordsStart, packed.materialRecordsStart},
-                  {layout::uniform::drawableRecordsStart, packed.drawableRecordsStart},
-                  {layout::uniform::textureRecordsStart, packed.textureRecordsStart}};
+    } counts[] = {
+        {layout::uniform::lightCount, packed.lightCount},
+        {layout::uniform::materialCount, packed.materialCount},
+        {layout::uniform::drawableCount, packed.drawableCount},
+        {layout::uniform::textureCount, packed.textureCount},
+        {layout::uniform::triangleCount, packed.triangleCount},
+        {layout::uniform::materialRecordsStart, packed.materialRecordsStart},
+        {layout::uniform::drawableRecordsStart, packed.drawableRecordsStart},
+        {layout::uniform::textureRecordsStart, packed.textureRecordsStart},
+        {layout::uniform::triangleLayout, triangleLayoutUniformValue(packed.triangleLayout)}};
     for (const auto& count : counts)
         stateSet.addUniform(new osg::Uniform(count.name, count.value));
     stateSet.addUniform(new osg::Uniform(layout::uniform::sceneOrigin, osg::Vec3f(packed.origin)));

@@ -22,6 +22,15 @@ constexpr int textureSlots = 3;
 /// Vertex positions, normals and colours: one slot per vertex, three per triangle.
 constexpr int slotsPerTriangle = 3;
 constexpr int texCoordsPerSlot = 2;
+/// osgrt_trianglePositions in the Baldwin-Weber layout: three rows and the drawable index.
+constexpr int baldwinWeberSlotsPerTriangle = 4;
+
+/// Values of the osgrt_triangleLayout uniform: what osgrt_trianglePositions holds.
+namespace triangleLayout
+{
+constexpr int vertices = 0;
+constexpr int baldwinWeberRows = 1;
+} // namespace triangleLayout
 
 /// Field slots within a light record.
 namespace light
@@ -86,6 +95,7 @@ constexpr const char* materialRecordsStart = "osgrt_materialRecordsStart";
 constexpr const char* drawableRecordsStart = "osgrt_drawableRecordsStart";
 constexpr const char* textureRecordsStart = "osgrt_textureRecordsStart";
 constexpr const char* sceneOrigin = "osgrt_sceneOrigin";
+constexpr const char* triangleLayout = "osgrt_triangleLayout";
 } // namespace uniform
 
 } // namespace layout

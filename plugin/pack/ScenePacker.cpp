@@ -63,7 +63,9 @@ void fillStats(const CollectedScene& scene, const ScenePlan& plan, PackStats& st
     stats.materialBytes = plan.materials.materials().size() * layout::materialSlots * slot;
     stats.drawableBytes = scene.drawables.size() * layout::drawableSlots * slot;
     stats.textureDirectoryBytes = plan.textures.textures().size() * layout::textureSlots * slot;
-    stats.positionBytes = plan.triangles * layout::slotsPerTriangle * slot;
+    stats.triangleLayout = plan.triangleLayout;
+    stats.positionBytes =
+        plan.triangles * std::size_t(positionSlotsPerTriangle(plan.triangleLayout)) * slot;
     stats.normalBytes = plan.triangles * layout::slotsPerTriangle * slot;
     // Two texcoords per slot: 8 bytes each (an odd count leaves half a slot unused).
     stats.texCoordBytes = plan.texCoords * (slot / layout::texCoordsPerSlot);
@@ -74,9 +76,9 @@ void fillStats(const CollectedScene& scene, const ScenePlan& plan, PackStats& st
 } // namespace
 
 bool packScene(const CollectedScene& scene, GLint maxTextureBufferTexels, PackedScene& packed,
-               std::string& error)
+               std::string& error, TriangleLayout triangleLayout)
 {
-    const ScenePlan plan = planScene(scene);
+    const ScenePlan plan = planScene(scene, triangleLayout);
     const std::vector<TextureBufferRequirement> requirements = bufferRequirements(scene, plan);
     if (!checkTextureBufferLimit(requirements, maxTextureBufferTexels, error)) return false;
 
@@ -103,6 +105,7 @@ bool packScene(const CollectedScene& scene, GLint maxTextureBufferTexels, Packed
     result.materialRecordsStart = int(plan.materialRecordsStart);
     result.drawableRecordsStart = int(plan.drawableRecordsStart);
     result.textureRecordsStart = int(plan.textureRecordsStart);
+    result.triangleLayout = plan.triangleLayout;
     result.origin = plan.origin;
     for (const DrawablePlan& entry : plan.drawables)
     {

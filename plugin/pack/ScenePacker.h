@@ -25,8 +25,11 @@ namespace osgrt
 /// anywhere). Sizes are checked before anything is allocated: when a buffer would not fit,
 /// packing fails, `error` names the buffer, the texels needed and the maximum, and `packed` is
 /// left unchanged.
+///
+/// `triangleLayout` chooses what osgrt_trianglePositions holds: the vertices (read by the
+/// barycentric, geometric, Moller-Trumbore and watertight tests) or the Baldwin-Weber rows.
 bool packScene(const CollectedScene& scene, GLint maxTextureBufferTexels, PackedScene& packed,
-               std::string& error);
+               std::string& error, TriangleLayout triangleLayout = TriangleLayout::Vertices);
 
 } // namespace osgrt
 

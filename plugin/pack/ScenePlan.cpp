@@ -34,9 +34,10 @@ std::string drawableName(const CollectedDrawable& drawable, std::size_t index)
 
 } // namespace
 
-ScenePlan planScene(const CollectedScene& scene)
+ScenePlan planScene(const CollectedScene& scene, TriangleLayout triangleLayout)
 {
     ScenePlan plan;
+    plan.triangleLayout = triangleLayout;
     plan.origin = sceneOrigin(scene);
     std::set<const osg::Texture*> warned;
     for (std::size_t d = 0; d < scene.drawables.size(); ++d)
@@ -102,8 +103,12 @@ std::vector<TextureBufferRequirement> bufferRequirements(const CollectedScene& s
              std::to_string(scene.drawables.size()) + " drawables, " +
              std::to_string(plan.textures.textures().size()) + " textures",
          plan.recordSlots, layout::floatSlotBytes},
-        {packedBufferSamplers[1], "vertex positions of " + triangles,
-         plan.triangles * layout::slotsPerTriangle, layout::floatSlotBytes},
+        {packedBufferSamplers[1],
+         (plan.triangleLayout == TriangleLayout::BaldwinWeberRows ? "Baldwin-Weber rows of "
+                                                                  : "vertex positions of ") +
+             triangles,
+         plan.triangles * std::size_t(positionSlotsPerTriangle(plan.triangleLayout)),
+         layout::floatSlotBytes},
         {packedBufferSamplers[2], "vertex normals of " + triangles,
          plan.triangles * layout::slotsPerTriangle, layout::floatSlotBytes},
         {packedBufferSamplers[3],

@@ -5,6 +5,7 @@
 #include "pack/MaterialTable.h"
 #include "pack/TextureBufferLimit.h"
 #include "pack/TextureTable.h"
+#include "pack/TriangleLayout.h"
 
 #include <osg/Vec3d>
 
@@ -37,6 +38,7 @@ struct ScenePlan
     unsigned int coloredTriangles = 0;
     unsigned int texturesRejected = 0;
     osg::Vec3d origin;
+    TriangleLayout triangleLayout = TriangleLayout::Vertices;
 
     std::size_t materialRecordsStart = 0;
     std::size_t drawableRecordsStart = 0;
@@ -48,7 +50,7 @@ struct ScenePlan
 /// that cannot be packed, whose drawables then count as untextured), assigns every drawable its
 /// first triangle and texcoord/colour offsets, places the record blocks and picks the rebasing
 /// origin. Allocates nothing large.
-ScenePlan planScene(const CollectedScene& scene);
+ScenePlan planScene(const CollectedScene& scene, TriangleLayout triangleLayout);
 
 /// The sampler names of the six buffers, in the order of the table in shaders/scene_layout.glsl
 /// (and of bufferRequirements and PackedScene::buffers()).

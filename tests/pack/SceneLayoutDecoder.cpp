@@ -128,6 +128,18 @@ std::int32_t SceneLayoutDecoder::positionW(int triangle, int vertex) const
     return bits(slotOf(_packed.trianglePositions, 3 * triangle + vertex)[3]);
 }
 
+// Baldwin-Weber layout: slots 4 t .. 4 t + 2 the rows, 4 t + 3 = (int drawable, 0, 0, 0).
+DecodedBaldwinWeberTriangle SceneLayoutDecoder::baldwinWeberTriangle(int triangle) const
+{
+    DecodedBaldwinWeberTriangle decoded;
+    for (int row = 0; row < 3; ++row)
+        decoded.row[row] = vec4Of(slotOf(_packed.trianglePositions, 4 * triangle + row));
+    const float* last = slotOf(_packed.trianglePositions, 4 * triangle + 3);
+    decoded.drawableIndex = bits(last[0]);
+    decoded.padding.set(last[1], last[2], last[3]);
+    return decoded;
+}
+
 osg::Vec4 SceneLayoutDecoder::normal(int triangle, int vertex) const
 {
     return vec4Of(slotOf(_packed.triangleNormals, 3 * triangle + vertex));

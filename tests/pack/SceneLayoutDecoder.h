@@ -50,6 +50,15 @@ struct DecodedTexture
     osg::Vec4 borderColor;
 };
 
+/// One triangle of osgrt_trianglePositions in the Baldwin-Weber layout.
+struct DecodedBaldwinWeberTriangle
+{
+    osg::Vec4 row[3];
+    std::int32_t drawableIndex;
+    /// The three floats after the drawable index (the layout says 0).
+    osg::Vec3 padding;
+};
+
 class SceneLayoutDecoder
 {
 public:
@@ -63,6 +72,8 @@ public:
     /// Rebased position of vertex v of triangle t, and the int in its w.
     osg::Vec3 position(int triangle, int vertex) const;
     std::int32_t positionW(int triangle, int vertex) const;
+    /// Triangle t in the Baldwin-Weber layout (osgrt_triangleLayout = 1).
+    DecodedBaldwinWeberTriangle baldwinWeberTriangle(int triangle) const;
     osg::Vec4 normal(int triangle, int vertex) const;
     osg::Vec2 texCoord(const DecodedDrawable& drawable, int triangle, int vertex) const;
     osg::Vec4 color(const DecodedDrawable& drawable, int triangle, int vertex) const;

@@ -31,6 +31,9 @@ int main()
         {"OSGRT_TEXTURE_SLOTS", layout::textureSlots},
         {"OSGRT_SLOTS_PER_TRIANGLE", layout::slotsPerTriangle},
         {"OSGRT_TEXCOORDS_PER_SLOT", layout::texCoordsPerSlot},
+        {"OSGRT_BALDWIN_WEBER_SLOTS_PER_TRIANGLE", layout::baldwinWeberSlotsPerTriangle},
+        {"OSGRT_TRIANGLE_LAYOUT_VERTICES", layout::triangleLayout::vertices},
+        {"OSGRT_TRIANGLE_LAYOUT_BALDWIN_WEBER", layout::triangleLayout::baldwinWeberRows},
         {"OSGRT_LIGHT_FLAG_EYE_RELATIVE", layout::light::flagEyeRelative},
         {"OSGRT_DRAWABLE_FLAG_LIGHTING", layout::drawable::flagLighting},
         {"OSGRT_DRAWABLE_FLAG_TWO_SIDED", layout::drawable::flagTwoSided},
@@ -76,7 +79,7 @@ int main()
         layout::uniform::drawableCount,        layout::uniform::textureCount,
         layout::uniform::triangleCount,        layout::uniform::materialRecordsStart,
         layout::uniform::drawableRecordsStart, layout::uniform::textureRecordsStart,
-        layout::uniform::sceneOrigin};
+        layout::uniform::sceneOrigin,          layout::uniform::triangleLayout};
     for (const char* name : uniforms)
     {
         const std::regex uniform("uniform [a-zA-Z0-9]+ " + std::string(name) + ";");

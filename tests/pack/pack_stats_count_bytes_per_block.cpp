@@ -1,6 +1,7 @@
 // PackStats counts what was stored and the bytes of every block (slots times 16 for the float
 // blocks, 8 per texcoord, 4 per texel): 96 bytes of geometry per untextured triangle, 120 per
-// textured one, 48 more with vertex colours; and its report prints those figures.
+// textured one, 48 more with vertex colours, 16 more in the Baldwin-Weber layout; and its report
+// prints those figures.
 
 #include "CollectTestSupport.h"
 #include "PackTestScene.h"
@@ -10,10 +11,11 @@
 namespace
 {
 
-bool pack(const osgrt::CollectedScene& scene, osgrt::PackedScene& packed)
+bool pack(const osgrt::CollectedScene& scene, osgrt::PackedScene& packed,
+          osgrt::TriangleLayout layout = osgrt::TriangleLayout::Vertices)
 {
     std::string error;
-    const bool ok = osgrt::packScene(scene, 1 << 20, packed, error);
+    const bool ok = osgrt::packScene(scene, 1 << 20, packed, error, layout);
     if (!ok) FAIL("packScene failed: " + error);
     return ok;
 }
@@ -75,6 +77,15 @@ int main()
         }
         osgrt::PackedScene plain;
         if (pack(scene, plain)) CHECK_EQ(plain.stats.geometryBytesPerTriangle(), 96.0);
+        // The Baldwin-Weber layout: 64 bytes of rows and drawable index instead of 48.
+        osgrt::PackedScene rows;
+        if (pack(scene, rows, osgrt::TriangleLayout::BaldwinWeberRows))
+        {
+            CHECK_EQ(rows.stats.geometryBytesPerTriangle(), 112.0);
+            CHECK_EQ(rows.trianglePositions.slotCount * 16, rows.stats.positionBytes);
+            CHECK(rows.stats.report().find("Baldwin-Weber rows and drawable index, 64 per "
+                                           "triangle") != std::string::npos);
+        }
     }
     {
         osgrt::CollectedScene scene;

@@ -1,0 +1,112 @@
+// The mixed scene packed for method=baldwin-weber: osgrt_trianglePositions, read back by
+// SceneLayoutDecoder from the layout documented in shaders/scene_layout.glsl, holds per
+// triangle the rows of an affine map that sends the collected (rebased) vertices a, b, c to
+// (0,0,0), (1,0,0), (0,1,0) and whose third row is the triangle's normal over |n|^2, then the
+// drawable index; the expected values come from the collected double vertices, not from the
+// packer. Every other buffer is byte for byte what the vertex layout packs, and the stats count
+// 64 position bytes per triangle.
+
+#include "CollectTestSupport.h"
+#include "PackTestScene.h"
+#include "SceneLayoutDecoder.h"
+
+#include <pack/ScenePacker.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace
+{
+
+/// M applied to p in double, with M's float coefficients.
+double apply(const osg::Vec4& row, const osg::Vec3d& p)
+{
+    return double(row.x()) * p.x() + double(row.y()) * p.y() + double(row.z()) * p.z() +
+           double(row.w());
+}
+
+/// What float rounding of the rows can move row . p + w: each of the four terms by half an ulp.
+double roundingBound(const osg::Vec4& row, const osg::Vec3d& p)
+{
+    const double sum = std::fabs(row.x() * p.x()) + std::fabs(row.y() * p.y()) +
+                       std::fabs(row.z() * p.z()) + std::fabs(row.w());
+    return 4.0 * std::ldexp(sum, -24);
+}
+
+bool sameBytes(const osgrt::PackedBuffer& a, const osgrt::PackedBuffer& b)
+{
+    return a.image->getTotalSizeInBytes() == b.image->getTotalSizeInBytes() &&
+           std::memcmp(a.image->data(), b.image->data(), a.image->getTotalSizeInBytes()) == 0;
+}
+
+void checkTriangle(const osgrt_test::DecodedBaldwinWeberTriangle& decoded, const osg::Vec3d& a,
+                   const osg::Vec3d& b, const osg::Vec3d& c, int drawableIndex)
+{
+    const osg::Vec3d vertices[3] = {a, b, c};
+    const osg::Vec3d images[3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    for (int v = 0; v < 3; ++v)
+        for (int row = 0; row < 3; ++row)
+        {
+            const double mapped = apply(decoded.row[row], vertices[v]);
+            osgrt_test::report(
+                std::fabs(mapped - images[v][row]) <= roundingBound(decoded.row[row], vertices[v]),
+                __FILE__, __LINE__,
+                "row " + std::to_string(row) + " of vertex " + std::to_string(v) + " = " +
+                    std::to_string(mapped) + ", expected " + std::to_string(images[v][row]));
+        }
+    // Row 2 is n / |n|^2: the oriented normal, and 1 / |n| long.
+    const osg::Vec3d n = (b - a) ^ (c - a);
+    const osg::Vec3d row2(decoded.row[2].x(), decoded.row[2].y(), decoded.row[2].z());
+    CHECK_NEAR(row2 * n.length(), n / n.length(), 1e-6);
+    CHECK_EQ(decoded.drawableIndex, drawableIndex);
+    CHECK_NEAR(osg::Vec3d(decoded.padding), osg::Vec3d(), 0.0);
+}
+
+} // namespace
+
+int main()
+{
+    const osgrt::CollectedScene scene = osgrt_test::makeMixedScene();
+    osgrt::PackedScene vertices;
+    osgrt::PackedScene rows;
+    std::string error;
+    if (!osgrt::packScene(scene, 1 << 20, vertices, error) ||
+        !osgrt::packScene(scene, 1 << 20, rows, error, osgrt::TriangleLayout::BaldwinWeberRows))
+    {
+        FAIL("packScene failed: " + error);
+        return osgrt_test::finishChecks("baldwin_weber_layout_decodes_to_collected_triangles");
+    }
+    CHECK(vertices.triangleLayout == osgrt::TriangleLayout::Vertices);
+    CHECK(rows.triangleLayout == osgrt::TriangleLayout::BaldwinWeberRows);
+    CHECK_EQ(rows.triangleCount, 14);
+    CHECK_EQ(rows.trianglePositions.slotCount, 14u * 4);
+    CHECK_EQ(rows.stats.positionBytes, 14u * 64);
+    CHECK_EQ(rows.stats.positionBytes, rows.trianglePositions.slotCount * 16);
+    CHECK_EQ(rows.stats.normalBytes, vertices.stats.normalBytes);
+    CHECK_EQ(rows.stats.geometryBytes(), vertices.stats.geometryBytes() + 14 * 16);
+    CHECK(rows.stats.report().find("Baldwin-Weber rows") != std::string::npos);
+
+    // Only the positions block differs.
+    CHECK(sameBytes(rows.sceneRecords, vertices.sceneRecords));
+    CHECK(sameBytes(rows.triangleNormals, vertices.triangleNormals));
+    CHECK(sameBytes(rows.vertexTexCoords, vertices.vertexTexCoords));
+    CHECK(sameBytes(rows.vertexColors, vertices.vertexColors));
+    CHECK(sameBytes(rows.textureTexels, vertices.textureTexels));
+    CHECK_NEAR(rows.origin, vertices.origin, 0.0);
+
+    const osgrt_test::SceneLayoutDecoder decoder(rows);
+    int triangle = 0;
+    for (std::size_t d = 0; d < scene.drawables.size(); ++d)
+    {
+        const osgrt::CollectedDrawable& drawable = scene.drawables[d];
+        CHECK_EQ(decoder.drawable(int(d)).firstTriangle, triangle);
+        for (std::size_t t = 0; t < drawable.triangleCount(); ++t, ++triangle)
+        {
+            const osg::Vec3d* p = &drawable.positions[3 * t];
+            checkTriangle(decoder.baldwinWeberTriangle(triangle), p[0] - rows.origin,
+                          p[1] - rows.origin, p[2] - rows.origin, int(d));
+        }
+    }
+    CHECK_EQ(triangle, 14);
+    return osgrt_test::finishChecks("baldwin_weber_layout_decodes_to_collected_triangles");
+}
