@@ -37,8 +37,8 @@ public:
         supportsOption("mode=<fixed-reflective|fixed-all|shader-reflective|shader-all>",
                        "Lighting by the fixed pipeline or the shader, shader on reflective "
                        "objects or on all (default fixed-reflective)");
-        supportsOption("method=<barycentric|geometric>",
-                       "Ray/triangle inside test (default barycentric)");
+        supportsOption("method=<barycentric|geometric|moller-trumbore|watertight|baldwin-weber>",
+                       "Ray/triangle test (default watertight)");
         supportsOption("reflect=<NAME_GLOB:COEF>", "Make nodes and drawables whose name matches "
                                                    "the glob reflective with COEF in [0,1] "
                                                    "(repeatable)");
@@ -104,7 +104,11 @@ public:
         }
 
         osgrt::PackedScene packed;
-        if (!osgrt::packScene(collected, assumedMaxTextureBufferTexels, packed, error))
+        const osgrt::TriangleLayout triangleLayout = osgrt::readsPrecomputedRows(settings.method)
+                                                         ? osgrt::TriangleLayout::BaldwinWeberRows
+                                                         : osgrt::TriangleLayout::Vertices;
+        if (!osgrt::packScene(collected, assumedMaxTextureBufferTexels, packed, error,
+                              triangleLayout))
             return failure("raytrace: " + error);
         if (settings.stats) OSG_NOTICE << packed.stats.report() << std::endl;
 

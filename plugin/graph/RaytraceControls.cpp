@@ -21,7 +21,7 @@ RaytraceControls::RaytraceControls(const RaytraceOptions& options,
     : _settings(options), _mode(new osg::Uniform(uniformName::renderMode, 0)),
       _method(new osg::Uniform(uniformName::intersectionMethod, 0)),
       _depth(new osg::Uniform(uniformName::maxDepth, 0)),
-      _nonReflectiveInstances(nonReflectiveInstances)
+      _nonReflectiveInstances(nonReflectiveInstances), _packedMethod(options.method)
 {
     setMode(options.mode);
     setMethod(options.method);
@@ -39,10 +39,14 @@ void RaytraceControls::setMode(RenderMode mode)
         instances->setNodeMask(drawsEveryObject(mode) ? ~0u : 0u);
 }
 
-void RaytraceControls::setMethod(IntersectionMethod method)
+bool RaytraceControls::setMethod(IntersectionMethod method)
 {
+    if (readsPrecomputedRows(method) != readsPrecomputedRows(_packedMethod)) return false;
     _settings.method = method;
-    _method->set(method == IntersectionMethod::Geometric ? 1 : 0);
+    // The position in allIntersectionMethods(), the order shaders/scene_trace.glsl expects.
+    const std::vector<IntersectionMethod>& methods = allIntersectionMethods();
+    _method->set(int(std::find(methods.begin(), methods.end(), method) - methods.begin()));
+    return true;
 }
 
 void RaytraceControls::setDepth(int depth)

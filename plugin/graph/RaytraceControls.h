@@ -31,7 +31,10 @@ public:
     int depth() const { return _settings.depth; }
 
     void setMode(RenderMode mode);
-    void setMethod(IntersectionMethod method);
+    /// Switches the ray/triangle test among methodsSharingPackedData() of the method the graph
+    /// was built with; returns false and changes nothing for a method that needs the scene
+    /// packed differently (to or from baldwin-weber: a reload).
+    bool setMethod(IntersectionMethod method);
     /// Clamped to minimumDepth .. maximumDepth.
     void setDepth(int depth);
 
@@ -44,6 +47,8 @@ private:
     osg::ref_ptr<osg::Uniform> _method;
     osg::ref_ptr<osg::Uniform> _depth;
     osg::observer_ptr<osg::Node> _nonReflectiveInstances;
+    /// The method the scene was packed for.
+    IntersectionMethod _packedMethod;
 };
 
 } // namespace osgrt

@@ -12,7 +12,7 @@ namespace
 {
 
 constexpr int cycleModeKey = 'r';
-constexpr int toggleMethodKey = 'i';
+constexpr int cycleMethodKey = 'i';
 constexpr int deeperKey = ']';
 constexpr int shallowerKey = '[';
 
@@ -51,9 +51,23 @@ bool RaytraceKeyHandler::applyKey(int key)
     case cycleModeKey:
         _controls->setMode(nextOf(allRenderModes(), _controls->mode()));
         break;
-    case toggleMethodKey:
-        _controls->setMethod(nextOf(allIntersectionMethods(), _controls->method()));
+    case cycleMethodKey:
+    {
+        const std::vector<IntersectionMethod> methods =
+            methodsSharingPackedData(_controls->method());
+        if (methods.size() < 2)
+        {
+            // Its rows replace the vertices the other tests read; repacking at run time would
+            // rebuild every buffer, which a reload does just as well.
+            OSG_NOTICE << "raytrace: method=" << intersectionMethodName(_controls->method())
+                       << " packs the scene for itself; load the model with another method= "
+                          "to switch the ray/triangle test"
+                       << std::endl;
+            return true;
+        }
+        _controls->setMethod(nextOf(methods, _controls->method()));
         break;
+    }
     case deeperKey:
         _controls->setDepth(_controls->depth() + 1);
         break;
@@ -71,8 +85,9 @@ void RaytraceKeyHandler::getUsage(osg::ApplicationUsage& usage) const
 {
     usage.addKeyboardMouseBinding("r", "raytrace: cycle the render mode (fixed-reflective, "
                                        "fixed-all, shader-reflective, shader-all)");
-    usage.addKeyboardMouseBinding("i", "raytrace: toggle the ray/triangle test (barycentric, "
-                                       "geometric)");
+    usage.addKeyboardMouseBinding("i", "raytrace: cycle the ray/triangle test (barycentric, "
+                                       "geometric, moller-trumbore, watertight; baldwin-weber "
+                                       "only by reloading)");
     usage.addKeyboardMouseBinding("]", "raytrace: one more reflection bounce");
     usage.addKeyboardMouseBinding("[", "raytrace: one reflection bounce less");
 }

@@ -12,7 +12,7 @@ namespace osgrt
 /// free (StatsHandler s/S, StateSetManipulator b/l/t/w, WindowSizeHandler f/</>, ThreadingHandler
 /// m/e, RecordCameraPathHandler z/Z, LODScaleHandler * and /, ScreenCaptureHandler c/C,
 /// HelpHandler h, camera manipulators 1-9 and space):
-///   r  cycle the render mode      i  toggle the intersection method
+///   r  cycle the render mode      i  cycle the intersection method (not baldwin-weber)
 ///   ]  one more bounce            [  one bounce less
 ///
 /// Attached to the plugin's root as an event callback, so any viewer that runs an event

@@ -78,7 +78,20 @@ const char* renderModeName(RenderMode mode)
 
 const char* intersectionMethodName(IntersectionMethod method)
 {
-    return method == IntersectionMethod::Barycentric ? "barycentric" : "geometric";
+    switch (method)
+    {
+    case IntersectionMethod::Barycentric:
+        return "barycentric";
+    case IntersectionMethod::Geometric:
+        return "geometric";
+    case IntersectionMethod::MollerTrumbore:
+        return "moller-trumbore";
+    case IntersectionMethod::Watertight:
+        return "watertight";
+    case IntersectionMethod::BaldwinWeber:
+        return "baldwin-weber";
+    }
+    return "";
 }
 
 const std::vector<RenderMode>& allRenderModes()
@@ -91,8 +104,24 @@ const std::vector<RenderMode>& allRenderModes()
 
 const std::vector<IntersectionMethod>& allIntersectionMethods()
 {
-    static const std::vector<IntersectionMethod> methods = {IntersectionMethod::Barycentric,
-                                                            IntersectionMethod::Geometric};
+    static const std::vector<IntersectionMethod> methods = {
+        IntersectionMethod::Barycentric, IntersectionMethod::Geometric,
+        IntersectionMethod::MollerTrumbore, IntersectionMethod::Watertight,
+        IntersectionMethod::BaldwinWeber};
+    return methods;
+}
+
+bool readsPrecomputedRows(IntersectionMethod method)
+{
+    return method == IntersectionMethod::BaldwinWeber;
+}
+
+std::vector<IntersectionMethod> methodsSharingPackedData(IntersectionMethod method)
+{
+    std::vector<IntersectionMethod> methods;
+    for (IntersectionMethod candidate : allIntersectionMethods())
+        if (readsPrecomputedRows(candidate) == readsPrecomputedRows(method))
+            methods.push_back(candidate);
     return methods;
 }
 

@@ -20,11 +20,14 @@ enum class RenderMode
     ShaderAll         ///< per-fragment lighting everywhere, reflections on mirrors
 };
 
-/// The two ray/triangle inside tests of the design (shaders/intersection.glsl).
+/// The ray/triangle tests of shaders/intersection.glsl.
 enum class IntersectionMethod
 {
-    Barycentric, ///< Ericson's barycentric coordinates
-    Geometric    ///< inside-outside test with edge cross products
+    Barycentric,    ///< plane, then Ericson's barycentric coordinates (the 2013 design)
+    Geometric,      ///< plane, then the inside-outside test with edge cross products
+    MollerTrumbore, ///< Moller & Trumbore 1997
+    Watertight,     ///< Woop, Benthin & Wald 2013: no ray passes between adjacent triangles
+    BaldwinWeber    ///< Baldwin & Weber 2016: a transform precomputed per triangle at packing
 };
 
 /// Everything the pseudo-loader accepts, with its defaults.
@@ -33,7 +36,9 @@ struct RaytraceOptions
     /// Reflection bounces (docs/shading-model.md §5: 0 shows no reflections).
     int depth = 4;
     RenderMode mode = RenderMode::FixedReflective;
-    IntersectionMethod method = IntersectionMethod::Barycentric;
+    /// Watertight: the one test under which no ray slips between two triangles sharing an edge
+    /// (plugin/options/README.md).
+    IntersectionMethod method = IntersectionMethod::Watertight;
     std::vector<ReflectRule> reflectRules;
     /// Print the packing statistics (PackStats::report) with OSG_NOTICE.
     bool stats = false;
@@ -49,6 +54,13 @@ const char* intersectionMethodName(IntersectionMethod method);
 /// Every mode and method, in the order the runtime keys cycle them.
 const std::vector<RenderMode>& allRenderModes();
 const std::vector<IntersectionMethod>& allIntersectionMethods();
+
+/// True for the method that reads Baldwin-Weber rows instead of vertices: the scene must be
+/// packed for it (pack/TriangleLayout.h), so switching to or from it needs a reload.
+bool readsPrecomputedRows(IntersectionMethod method);
+/// The methods a loaded graph can switch between: those reading the same packed data as
+/// `method`, in allIntersectionMethods() order.
+std::vector<IntersectionMethod> methodsSharingPackedData(IntersectionMethod method);
 
 /// Applies every whitespace- or comma-separated `key=value` (or `stats`) token of `text` to
 /// `options`, later tokens winning (reflect= tokens accumulate). On the first unknown or

@@ -16,11 +16,13 @@ check "raytrace option 'depth=x': depth must be an integer in 0\.\.8" "$scene.ra
 check "raytrace option 'depth=9': depth must be an integer in 0\.\.8" "$scene.raytrace" "depth=9"
 check "raytrace option 'mode=nope': mode must be one of fixed-reflective\|fixed-all\|shader-reflective\|shader-all" \
     "$scene.raytrace" "mode=nope"
-check "raytrace option 'method=fast': method must be one of barycentric\|geometric" \
+check "raytrace option 'method=fast': method must be one of barycentric\|geometric\|moller-trumbore\|watertight\|baldwin-weber" \
     "$scene.raytrace" "method=fast"
 check "reflect=mirror: expected NAME_GLOB:COEF" "$scene.raytrace" "reflect=mirror"
 # The same through the file name.
 check "raytrace option 'depth=x': depth must be an integer" "$scene.depth=x.raytrace"
+check "raytrace option 'method=moller': method must be one of barycentric\|" \
+    "$scene.method=moller.raytrace"
 check "unknown raytrace option 'bogus=1'" "$scene.depth=2,bogus=1.raytrace"
 # A missing model is named (osgrt-render exits 3: not found).
 sh "$expect" 3 "raytrace: cannot find the model file '.*no-such-model\.osgt'" "$render" \

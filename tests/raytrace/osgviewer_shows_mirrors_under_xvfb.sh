@@ -144,9 +144,9 @@ fail() {
     status=1
 }
 # The keys' own notices: depth down to 0, back to 4, then two mode steps.
-grep -q "mode=fixed-reflective method=barycentric depth=0" "$work/viewer-raytrace.log" ||
+grep -q "mode=fixed-reflective method=watertight depth=0" "$work/viewer-raytrace.log" ||
     fail "no notice of depth 0 after '[' x4"
-grep -q "mode=shader-reflective method=barycentric depth=4" "$work/viewer-raytrace.log" ||
+grep -q "mode=shader-reflective method=watertight depth=4" "$work/viewer-raytrace.log" ||
     fail "no notice of mode shader-reflective after ']' x4, 'r' x2"
 
 "$reference" "$scene" -o "$work/ref.exr" --mask "$work/mask.exr" --size $size --depth 1 \

@@ -1,6 +1,8 @@
 // The root that default.osgt.raytrace returns carries an event callback whose keys switch the
 // render mode, the intersection method and the depth through uniforms (no reload), and which
-// lists its keys in osgViewer's help once it has seen an event through a view.
+// lists its keys in osgViewer's help once it has seen an event through a view. The method key
+// cycles the four tests that read the packed vertices; a graph loaded with method=baldwin-weber
+// (packed with its rows) keeps its method.
 // usage: runtime_keys_switch_settings SCENE.raytrace (needs OSG_LIBRARY_PATH to find the plugin)
 
 #include <osg/ApplicationUsage>
@@ -89,7 +91,8 @@ int main(int argc, char** argv)
 
     expect(uniformValue(*root, "osgrt_renderMode") == 0, "starts in fixed-reflective (0)");
     expect(uniformValue(*root, "osgrt_maxDepth") == 2, "starts at depth 2");
-    expect(uniformValue(*root, "osgrt_intersectionMethod") == 0, "starts barycentric (0)");
+    expect(uniformValue(*root, "osgrt_intersectionMethod") == 3, "starts watertight (3)");
+    expect(uniformValue(*root, "osgrt_triangleLayout") == 0, "packed with the vertex layout (0)");
 
     press('r');
     expect(viewer->getEventHandlers().size() == 1, "the handler joined the view's handlers");
@@ -100,9 +103,14 @@ int main(int argc, char** argv)
     press('r');
     expect(uniformValue(*root, "osgrt_renderMode") == 0, "r: back to fixed-reflective");
     press('i');
+    expect(uniformValue(*root, "osgrt_intersectionMethod") == 0, "i: barycentric (0)");
+    press('i');
     expect(uniformValue(*root, "osgrt_intersectionMethod") == 1, "i: geometric (1)");
     press('i');
-    expect(uniformValue(*root, "osgrt_intersectionMethod") == 0, "i: barycentric again");
+    expect(uniformValue(*root, "osgrt_intersectionMethod") == 2, "i: moller-trumbore (2)");
+    press('i');
+    expect(uniformValue(*root, "osgrt_intersectionMethod") == 3,
+           "i: watertight again, baldwin-weber skipped");
     press(']');
     expect(uniformValue(*root, "osgrt_maxDepth") == 3, "]: depth 3");
     for (int i = 0; i < 10; ++i)
@@ -120,5 +128,20 @@ int main(int argc, char** argv)
     for (const char* key : {"r", "i", "]", "["})
         expect(bindings.count(key) == 1 && bindings.at(key).find("raytrace") != std::string::npos,
                std::string("osgviewer's help lists key ") + key);
+
+    // method=baldwin-weber: the rows layout, and 'i' leaves the method alone.
+    osg::ref_ptr<osgDB::Options> rowsOptions = new osgDB::Options("method=baldwin-weber");
+    osg::ref_ptr<osg::Node> rows = osgDB::readRefNodeFile(argv[1], rowsOptions.get());
+    expect(rows.valid(), "loads with method=baldwin-weber");
+    if (!rows) return 1;
+    auto* rowsHandler = dynamic_cast<osgGA::GUIEventHandler*>(rows->getEventCallback());
+    expect(uniformValue(*rows, "osgrt_intersectionMethod") == 4, "baldwin-weber (4)");
+    expect(uniformValue(*rows, "osgrt_triangleLayout") == 1, "packed with the rows layout (1)");
+    if (rowsHandler)
+    {
+        osg::ref_ptr<osgGA::GUIEventAdapter> event = queue->keyPress('i');
+        expect(rowsHandler->handle(*event, *viewer, nullptr, nullptr), "i is handled");
+        expect(uniformValue(*rows, "osgrt_intersectionMethod") == 4, "i: still baldwin-weber");
+    }
     return failures == 0 ? 0 : 1;
 }
