@@ -31,6 +31,11 @@ osgrt_add_test(NAME raytrace_runtime_keys_switch_settings
   COMMAND runtime_keys_switch_settings "${scenes}/default.osgt.raytrace"
   NEEDS_FORK LABELS raytrace)
 
+add_executable(method_uniform_values_match_glsl method_uniform_values_match_glsl.cpp)
+target_link_libraries(method_uniform_values_match_glsl PRIVATE osgRaytrace::graph)
+osgrt_add_test(NAME raytrace_method_uniform_values_match_glsl
+  COMMAND method_uniform_values_match_glsl LABELS raytrace)
+
 # The rest need the reference renderer's mirror mask and the EXR reader (OpenEXR 3).
 if(NOT TARGET osgrt_reference_image)
   osgrt_add_test(NAME raytrace_image_tests_need_openexr
