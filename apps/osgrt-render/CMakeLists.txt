@@ -1,7 +1,6 @@
 add_executable(osgrt-render
   ImageOutput.cpp
   RenderOptions.cpp
-  SceneLoader.cpp
   main.cpp)
 # osgRaytrace::headless brings OSG after libOSMesa; naming osgRaytrace::osg first here would
 # undo that order (see headless/CMakeLists.txt).

@@ -4,8 +4,8 @@
 #include "ExitCodes.h"
 #include "ImageOutput.h"
 #include "RenderOptions.h"
-#include "SceneLoader.h"
 
+#include "cli/SceneLoader.h"
 #include "headless/FramebufferCapture.h"
 #include "headless/GLErrorCounter.h"
 #include "headless/GLInfo.h"

@@ -1,5 +1,5 @@
-#ifndef OSGRT_RENDER_SCENELOADER_H
-#define OSGRT_RENDER_SCENELOADER_H
+#ifndef OSGRT_CLI_SCENELOADER_H
+#define OSGRT_CLI_SCENELOADER_H
 
 #include <osg/Node>
 #include <osg/ref_ptr>

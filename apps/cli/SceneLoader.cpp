@@ -1,4 +1,4 @@
-#include "SceneLoader.h"
+#include "cli/SceneLoader.h"
 
 #include <osgDB/FileNameUtils>
 #include <osgDB/FileUtils>
