@@ -29,7 +29,8 @@ const osg::StateAttribute::GLModeValue forced =
 /// Pass 2's state except its program, which ContextSupportCallback attaches.
 void setReflectionPassState(osg::StateSet& state, const PackedScene& packed)
 {
-    state.setRenderBinDetails(2, "RenderBin", osg::StateSet::OVERRIDE_RENDERBIN_DETAILS);
+    state.setRenderBinDetails(reflectionPassBinNumber, "RenderBin",
+                              osg::StateSet::OVERRIDE_RENDERBIN_DETAILS);
     // LEQUAL: pass 2 survives exactly where pass 1 left the same depth; no write, the depth is
     // pass 1's already.
     state.setAttributeAndModes(new osg::Depth(osg::Depth::LEQUAL, 0.0, 1.0, false), forced);
@@ -47,7 +48,7 @@ RaytraceGraph buildRaytraceGraph(osg::Node& model, const CollectedScene& collect
 {
     osg::ref_ptr<osg::Group> firstPass = new osg::Group;
     firstPass->setName("raytrace pass 1: the model");
-    firstPass->getOrCreateStateSet()->setRenderBinDetails(1, "RenderBin");
+    firstPass->getOrCreateStateSet()->setRenderBinDetails(modelPassBinNumber, "RenderBin");
     firstPass->addChild(&model);
 
     osg::ref_ptr<osg::Group> reflective = new osg::Group;

@@ -13,6 +13,11 @@
 namespace osgrt
 {
 
+/// Pass 1's and pass 2's render bin numbers (tools that time the reflection pass look for the
+/// latter in the render stage).
+constexpr int modelPassBinNumber = 1;
+constexpr int reflectionPassBinNumber = 2;
+
 /// The result of stage 3: the new root and the settings the runtime keys change.
 struct RaytraceGraph
 {
