@@ -43,6 +43,10 @@ public:
                                                    "the glob reflective with COEF in [0,1] "
                                                    "(repeatable)");
         supportsOption("stats", "Print the packed scene's sizes");
+        supportsOption("debug=<off|first-hit|reflection-origin|reflection-direction>",
+                       "Pass 2 writes, unblended, per mirror pixel its first reflection ray's "
+                       "hit (drawable, triangle, t), origin or direction instead of the "
+                       "reflection; alpha is minus the rays traced (default off)");
     }
 
     const char* className() const override { return "raytrace pseudo-loader"; }

@@ -2,8 +2,9 @@
 // raytrace.frag.glsl: pass 2's fragment shader (docs/shading-model.md §5 and §8). It runs on the
 // rasterized fragments of the drawables of the reflective graph; the primary hit is the
 // fragment itself (depth 0), the reflected ray is traced through the packed scene.
-#include "scene_layout.glsl"
+#include "debug_output.glsl"
 #include "lighting.glsl"
+#include "scene_layout.glsl"
 #include "scene_trace.glsl"
 
 /// The render mode (options/RaytraceOptions.h order): 0 fixed-reflective, 1 fixed-all,
@@ -45,7 +46,7 @@ void main()
     point.drawable = osgrt_drawableIndex;
     point.position = position;
     bool useFlatNormal = (drawable.flags & OSGRT_DRAWABLE_FLAG_NORMALS_GENERATED) != 0 ||
-                dot(osgrt_worldNormal, osgrt_worldNormal) == 0.0;
+                         dot(osgrt_worldNormal, osgrt_worldNormal) == 0.0;
     point.shadingNormal = useFlatNormal ? geometricNormal : normalize(osgrt_worldNormal);
     point.frontFacing = gl_FrontFacing;
     point.hasColor = drawable.colorOffset >= 0;
@@ -59,8 +60,16 @@ void main()
         vec3 reflected;
         reflectRay(position, direction, point.shadingNormal, geometricNormal, gl_FrontFacing,
                    origin, reflected);
+        if (osgrt_debugOutput != OSGRT_DEBUG_OFF)
+        {
+            gl_FragColor = debugOutputValue(origin, reflected);
+            return;
+        }
         reflection = traceReflection(origin, reflected);
     }
+    // Debug output describes reflection rays only; the all-object modes' other fragments keep
+    // pass 1's colour.
+    if (osgrt_debugOutput != OSGRT_DEBUG_OFF) discard;
 
     if (!shaderLighting)
     {

@@ -12,6 +12,8 @@
 #include <osg/BlendFunc>
 #include <osg/Depth>
 
+#include <algorithm>
+
 namespace osgrt
 {
 namespace
@@ -38,6 +40,16 @@ void setReflectionPassState(osg::StateSet& state, const PackedScene& packed)
     state.setAttributeAndModes(
         new osg::BlendFunc(osg::BlendFunc::SRC_ALPHA, osg::BlendFunc::ONE_MINUS_SRC_ALPHA), forced);
     bindPackedScene(packed, state, firstPackedSceneUnit);
+}
+
+/// Debug values are data, not colours: they replace what pass 1 wrote instead of blending.
+void setDebugOutputState(osg::StateSet& state, DebugOutput output)
+{
+    const std::vector<DebugOutput>& outputs = allDebugOutputs();
+    const int position = int(std::find(outputs.begin(), outputs.end(), output) - outputs.begin());
+    state.addUniform(new osg::Uniform(uniformName::debugOutput, position));
+    if (output != DebugOutput::Off)
+        state.setMode(GL_BLEND, osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE);
 }
 
 } // namespace
@@ -80,6 +92,7 @@ RaytraceGraph buildRaytraceGraph(osg::Node& model, const CollectedScene& collect
         control->setDataVariance(osg::Object::DYNAMIC);
         state->addUniform(control);
     }
+    setDebugOutputState(*state, options.debug);
     state->addUniform(new osg::Uniform(uniformName::rayEpsilon, float(rayEpsilon(collected))));
     osg::ref_ptr<osg::Uniform> background =
         new osg::Uniform(uniformName::backgroundColor, defaultClearColor);

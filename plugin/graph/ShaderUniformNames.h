@@ -13,6 +13,8 @@ constexpr const char* renderMode = "osgrt_renderMode";
 constexpr const char* intersectionMethod = "osgrt_intersectionMethod";
 /// int: bounce limit.
 constexpr const char* maxDepth = "osgrt_maxDepth";
+/// int: position of the debug= output in allDebugOutputs(); 0 draws the reflection.
+constexpr const char* debugOutput = "osgrt_debugOutput";
 /// float: the self-intersection offset of docs/shading-model.md §5.2.
 constexpr const char* rayEpsilon = "osgrt_rayEpsilon";
 /// vec4: the colour of a ray that hits nothing (the camera's clear colour).

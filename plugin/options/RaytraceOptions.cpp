@@ -46,6 +46,14 @@ std::string acceptedMethods()
     return names;
 }
 
+std::string acceptedDebugOutputs()
+{
+    std::string names;
+    for (DebugOutput output : allDebugOutputs())
+        names += (names.empty() ? "" : "|") + std::string(debugOutputName(output));
+    return names;
+}
+
 bool parseDepth(const std::string& value, int& depth)
 {
     if (value.empty()) return false;
@@ -94,6 +102,22 @@ const char* intersectionMethodName(IntersectionMethod method)
     return "";
 }
 
+const char* debugOutputName(DebugOutput output)
+{
+    switch (output)
+    {
+    case DebugOutput::Off:
+        return "off";
+    case DebugOutput::FirstHit:
+        return "first-hit";
+    case DebugOutput::ReflectionOrigin:
+        return "reflection-origin";
+    case DebugOutput::ReflectionDirection:
+        return "reflection-direction";
+    }
+    return "";
+}
+
 const std::vector<RenderMode>& allRenderModes()
 {
     static const std::vector<RenderMode> modes = {RenderMode::FixedReflective, RenderMode::FixedAll,
@@ -125,12 +149,20 @@ std::vector<IntersectionMethod> methodsSharingPackedData(IntersectionMethod meth
     return methods;
 }
 
+const std::vector<DebugOutput>& allDebugOutputs()
+{
+    static const std::vector<DebugOutput> outputs = {DebugOutput::Off, DebugOutput::FirstHit,
+                                                     DebugOutput::ReflectionOrigin,
+                                                     DebugOutput::ReflectionDirection};
+    return outputs;
+}
+
 bool applyRaytraceOptions(const std::string& text, RaytraceOptions& options, std::string& error)
 {
-    const std::string accepted = "accepted: depth=" + std::to_string(minimumDepth) + ".." +
-                                 std::to_string(maximumDepth) + ", mode=" + acceptedModes() +
-                                 ", method=" + acceptedMethods() +
-                                 ", reflect=NAME_GLOB:COEF, stats";
+    const std::string accepted =
+        "accepted: depth=" + std::to_string(minimumDepth) + ".." + std::to_string(maximumDepth) +
+        ", mode=" + acceptedModes() + ", method=" + acceptedMethods() +
+        ", reflect=NAME_GLOB:COEF, debug=" + acceptedDebugOutputs() + ", stats";
     for (const std::string& token : tokens(text))
     {
         if (token == "stats")
@@ -178,6 +210,22 @@ bool applyRaytraceOptions(const std::string& text, RaytraceOptions& options, std
             {
                 error =
                     "raytrace option '" + token + "': method must be one of " + acceptedMethods();
+                return false;
+            }
+        }
+        else if (key == "debug" && equals != std::string::npos)
+        {
+            bool found = false;
+            for (DebugOutput output : allDebugOutputs())
+                if (value == debugOutputName(output))
+                {
+                    options.debug = output;
+                    found = true;
+                }
+            if (!found)
+            {
+                error = "raytrace option '" + token + "': debug must be one of " +
+                        acceptedDebugOutputs();
                 return false;
             }
         }

@@ -30,6 +30,16 @@ enum class IntersectionMethod
     BaldwinWeber    ///< Baldwin & Weber 2016: a transform precomputed per triangle at packing
 };
 
+/// What pass 2 writes: the reflection (Off), or per mirror pixel a description of its first
+/// reflection ray for checking other tracers against the GPU (shaders/debug_output.glsl).
+enum class DebugOutput
+{
+    Off,
+    FirstHit,           ///< drawable, triangle within it, t of the ray's first hit (-1: none)
+    ReflectionOrigin,   ///< the ray's origin in world coordinates
+    ReflectionDirection ///< the ray's unit direction
+};
+
 /// Everything the pseudo-loader accepts, with its defaults.
 struct RaytraceOptions
 {
@@ -42,6 +52,7 @@ struct RaytraceOptions
     std::vector<ReflectRule> reflectRules;
     /// Print the packing statistics (PackStats::report) with OSG_NOTICE.
     bool stats = false;
+    DebugOutput debug = DebugOutput::Off;
 };
 
 constexpr int minimumDepth = 0;
@@ -51,9 +62,12 @@ constexpr int maximumDepth = 8;
 /// The option names, for supportsOption() and error messages.
 const char* renderModeName(RenderMode mode);
 const char* intersectionMethodName(IntersectionMethod method);
+const char* debugOutputName(DebugOutput output);
 /// Every mode and method, in the order the runtime keys cycle them.
 const std::vector<RenderMode>& allRenderModes();
 const std::vector<IntersectionMethod>& allIntersectionMethods();
+/// Every debug output, Off first (the shader's uniform holds the position in this list).
+const std::vector<DebugOutput>& allDebugOutputs();
 
 /// True for the method that reads Baldwin-Weber rows instead of vertices: the scene must be
 /// packed for it (pack/TriangleLayout.h), so switching to or from it needs a reload.
