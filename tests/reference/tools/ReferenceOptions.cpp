@@ -60,13 +60,15 @@ ReferenceParse parseReferenceOptions(int argc, char** argv, ReferenceOptions& op
 
         if (argument == "-h" || argument == "--help") return ReferenceParse::ShowHelp;
         if (argument == "-o" || argument == "--mask" || argument == "--first-hit" ||
-            argument == "--reflection" || argument == "-O")
+            argument == "--reflection" || argument == "--reflection-first-hit" || argument == "-O")
         {
             std::string& target = argument == "-o"             ? options.outputFile
                                   : argument == "--mask"       ? options.maskFile
                                   : argument == "--first-hit"  ? options.firstHitFile
                                   : argument == "--reflection" ? options.reflectionFile
-                                                               : options.readerOptions;
+                                  : argument == "--reflection-first-hit"
+                                      ? options.reflectionFirstHitFile
+                                      : options.readerOptions;
             if (!value(target)) return ReferenceParse::Invalid;
         }
         else if (argument == "--size")
@@ -111,7 +113,8 @@ std::string referenceUsage()
     text << "Usage: osgrt-reference FILE -o out.exr [--size WxH]\n"
             "                       [--camera ex,ey,ez,cx,cy,cz,ux,uy,uz | --home] [--depth N]\n"
             "                       [--mask mask.exr] [--first-hit hit.exr]\n"
-            "                       [--reflection refl.exr] [-O \"options\"]\n"
+            "                       [--reflection refl.exr] [--reflection-first-hit rhit.exr]\n"
+            "                       [-O \"options\"]\n"
             "\n"
             "Ray traces FILE (anything osgDB reads, pseudo-loaders included, but not the\n"
             ".raytrace wrapper: give the model itself) on the CPU in double precision with the\n"
@@ -127,6 +130,9 @@ std::string referenceUsage()
             "  --mask FILE       R,G,B = 1 where the primary hit is reflective\n"
             "  --first-hit FILE  channels drawable, triangle, t of the primary hit (-1: none)\n"
             "  --reflection FILE RGB = traced reflection, A = coefficient (what pass 2 blends)\n"
+            "  --reflection-first-hit FILE\n"
+            "                    drawable, triangle, t of the first reflection ray's hit (-1:\n"
+            "                    none, or no reflection ray)\n"
             "  -O OPTIONS        osgDB::Options string for loading; its reflect=GLOB:COEF\n"
             "                    tokens mark nodes reflective as the plugin's would\n"
             "\n"

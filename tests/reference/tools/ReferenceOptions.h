@@ -20,7 +20,9 @@ struct ReferenceOptions
     std::string maskFile;       ///< --mask: reflective primary hits
     std::string firstHitFile;   ///< --first-hit: drawable, triangle, t per pixel
     std::string reflectionFile; ///< --reflection: pass 2's colour and alpha
-    std::string readerOptions;  ///< -O: osgDB options, also read for reflect= rules
+    /// --reflection-first-hit: drawable, triangle, t of the first reflection ray's hit
+    std::string reflectionFirstHitFile;
+    std::string readerOptions; ///< -O: osgDB options, also read for reflect= rules
     CameraRequest camera;
     int maxDepth = 5;
 };

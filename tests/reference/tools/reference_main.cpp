@@ -73,7 +73,8 @@ int run(const osgrt::reference::ReferenceOptions& options)
         {&options.outputFile, &images.colour},
         {&options.maskFile, &images.reflectiveMask},
         {&options.firstHitFile, &images.firstHit},
-        {&options.reflectionFile, &images.reflection}};
+        {&options.reflectionFile, &images.reflection},
+        {&options.reflectionFirstHitFile, &images.reflectionFirstHit}};
     for (const auto& output : outputs)
         if (!output.first->empty() && !writeExr(*output.second, *output.first, error))
             return fail(EXIT_OUTPUT, error);

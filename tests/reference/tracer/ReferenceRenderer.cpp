@@ -28,6 +28,8 @@ ReferenceImages renderReference(const CollectedScene& scene, const ViewerCamera&
     images.reflectiveMask = FloatImage(width, height, rgbaChannelNames());
     images.firstHit = FloatImage(width, height, {"drawable", "triangle", "t"}, -1.0f);
     images.reflection = FloatImage(width, height, rgbaChannelNames());
+    images.reflectionFirstHit = FloatImage(width, height, {"drawable", "triangle", "t"}, -1.0f);
+    images.reflectionRay = FloatImage(width, height, {"ox", "oy", "oz", "dx", "dy", "dz"});
 
     const TraceScene traceScene(scene);
     const SurfaceShader shader(scene, camera);
@@ -61,7 +63,20 @@ ReferenceImages renderReference(const CollectedScene& scene, const ViewerCamera&
                 continue;
             }
 
-            const osg::Vec3d reflected = tracer.trace(tracer.reflectedRay(point, ray), 1);
+            const Ray reflectedRay = tracer.reflectedRay(point, ray);
+            for (int c = 0; c < 3; ++c)
+            {
+                images.reflectionRay.at(x, row, c) = float(reflectedRay.origin[c]);
+                images.reflectionRay.at(x, row, 3 + c) = float(reflectedRay.direction[c]);
+            }
+            SurfaceHit reflectedHit;
+            if (traceScene.closestHit(reflectedRay, 0.0, reflectedHit))
+            {
+                images.reflectionFirstHit.at(x, row, 0) = float(reflectedHit.drawable);
+                images.reflectionFirstHit.at(x, row, 1) = float(reflectedHit.triangle);
+                images.reflectionFirstHit.at(x, row, 2) = float(reflectedHit.t);
+            }
+            const osg::Vec3d reflected = tracer.trace(reflectedRay, 1);
             setPixel(images.reflection, x, row,
                      osg::Vec4d(reflected.x(), reflected.y(), reflected.z(), k));
             const osg::Vec3d blended =

@@ -32,6 +32,13 @@ struct ReferenceImages
     /// pass 2 writes (and blends with alpha A), so that expected = (1 - A) pass1 + A RGB can be
     /// formed over any pass-1 image, e.g. fixed-function osgrt-render output.
     FloatImage reflection;
+    /// "drawable", "triangle", "t" as in firstHit, for the first reflection ray of a pixel whose
+    /// primary hit reflects (the ray pass 2 traces first); -1 in all three where that ray hits
+    /// nothing, and where there is no reflection ray.
+    FloatImage reflectionFirstHit;
+    /// "ox", "oy", "oz", "dx", "dy", "dz": that reflection ray, origin in world coordinates and
+    /// unit direction; 0 where there is none.
+    FloatImage reflectionRay;
 
     /// Problems that make the image deviate from what GL would draw (SurfaceShader::warnings).
     std::vector<std::string> warnings;
