@@ -1,2 +1,3 @@
 add_subdirectory(cli)
 add_subdirectory(osgrt-render)
+add_subdirectory(osgrt-bench)

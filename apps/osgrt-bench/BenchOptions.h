@@ -1,0 +1,52 @@
+#ifndef OSGRT_BENCH_BENCHOPTIONS_H
+#define OSGRT_BENCH_BENCHOPTIONS_H
+
+#include <string>
+#include <vector>
+
+namespace osgrt::bench
+{
+
+/// osgrt-bench's command line.
+struct BenchOptions
+{
+    static constexpr int maxImageSize = 4096;
+    static constexpr unsigned int maxFrames = 1000;
+
+    int width = 320;
+    int height = 240;
+    unsigned int frames = 5;
+    /// Scene files; empty: every bundled scene with mirrors (sceneFolder()).
+    std::vector<std::string> scenes;
+    /// Intersection method names; empty: allIntersectionMethods().
+    std::vector<std::string> methods;
+    /// Raytrace options added after the bench's own (mode=shader-reflective method=NAME), so
+    /// they win.
+    std::string extraOptions;
+    /// Camera per scene (SceneViews.h); default: defaultViewsFile().
+    std::string viewsFile;
+    std::string csvFile;
+    std::string jsonFile;
+};
+
+enum class BenchParse
+{
+    Run,
+    ShowHelp,
+    Invalid
+};
+
+/// Parses argv; on Invalid `error` names the bad argument and why. Method names are checked
+/// against allIntersectionMethods() and --options with the plugin's own parser.
+BenchParse parseBenchOptions(int argc, char** argv, BenchOptions& options, std::string& error);
+
+std::string benchUsage();
+
+/// The bundled scenes' folder (the source tree's scenes/).
+std::string sceneFolder();
+/// The bundled scenes' views (scene-views.txt beside this file).
+std::string defaultViewsFile();
+
+} // namespace osgrt::bench
+
+#endif

@@ -1,0 +1,194 @@
+#include "BenchReport.h"
+
+#include <cmath>
+#include <functional>
+#include <iomanip>
+#include <sstream>
+
+namespace osgrt::bench
+{
+namespace
+{
+
+/// A cell is text (quoted in JSON), a number, or a number that is undefined (a ratio over
+/// zero): "nan" in CSV, null in JSON, which has no NaN.
+struct Cell
+{
+    enum Kind
+    {
+        Text,
+        Number,
+        Undefined
+    };
+    Kind kind;
+    std::string text;
+
+    std::string csv() const { return kind == Undefined ? std::string("nan") : text; }
+};
+
+Cell number(double value)
+{
+    if (!std::isfinite(value)) return {Cell::Undefined, std::string()};
+    std::ostringstream out;
+    out << std::setprecision(6) << value;
+    return {Cell::Number, out.str()};
+}
+
+Cell text(const std::string& value)
+{
+    return {Cell::Text, value};
+}
+
+struct Column
+{
+    const char* name;
+    std::function<Cell(const BenchRow&)> value;
+};
+
+/// The one list of columns, in CSV order; JSON uses the same names.
+const std::vector<Column>& benchColumns()
+{
+    static const std::vector<Column> columns = {
+        {"scene", [](const BenchRow& r) { return text(r.scene); }},
+        {"method", [](const BenchRow& r) { return text(r.method); }},
+        {"options", [](const BenchRow& r) { return text(r.options); }},
+        {"view", [](const BenchRow& r) { return text(r.view); }},
+        {"width", [](const BenchRow& r) { return number(r.width); }},
+        {"height", [](const BenchRow& r) { return number(r.height); }},
+        {"depth", [](const BenchRow& r) { return number(r.depth); }},
+        {"frames", [](const BenchRow& r) { return number(r.frames); }},
+        {"frame_ms_median", [](const BenchRow& r) { return number(r.frameMs.median); }},
+        {"frame_ms_min", [](const BenchRow& r) { return number(r.frameMs.min); }},
+        {"frame_ms_max", [](const BenchRow& r) { return number(r.frameMs.max); }},
+        {"pass_ms_median", [](const BenchRow& r) { return number(r.passMs.median); }},
+        {"pass_ms_min", [](const BenchRow& r) { return number(r.passMs.min); }},
+        {"pass_ms_max", [](const BenchRow& r) { return number(r.passMs.max); }},
+        {"plain_frame_ms_median", [](const BenchRow& r) { return number(r.plainFrameMs.median); }},
+        {"plain_frame_ms_min", [](const BenchRow& r) { return number(r.plainFrameMs.min); }},
+        {"plain_frame_ms_max", [](const BenchRow& r) { return number(r.plainFrameMs.max); }},
+        {"frame_ratio", [](const BenchRow& r) { return number(r.frameRatio()); }},
+        {"wall_frame_ms_median", [](const BenchRow& r) { return number(r.wallFrameMs.median); }},
+        {"mirror_pixels", [](const BenchRow& r) { return number(double(r.mirrorPixels)); }},
+        {"reflection_rays", [](const BenchRow& r) { return number(double(r.reflectionRays)); }},
+        {"rays_per_s", [](const BenchRow& r) { return number(r.raysPerSecond()); }},
+        {"first_rays_per_s", [](const BenchRow& r) { return number(r.firstRaysPerSecond()); }},
+        {"compared_pixels", [](const BenchRow& r) { return number(double(r.comparedPixels)); }},
+        {"hit_disagreement", [](const BenchRow& r) { return number(r.hitDisagreement); }},
+        {"drawable_disagreement", [](const BenchRow& r) { return number(r.drawableDisagreement); }},
+        {"t_rel_error_median", [](const BenchRow& r) { return number(r.tRelativeErrorMedian); }},
+        {"t_rel_error_max", [](const BenchRow& r) { return number(r.tRelativeErrorMax); }},
+        {"image_rmse", [](const BenchRow& r) { return number(r.imageRmse); }},
+        {"image_p99", [](const BenchRow& r) { return number(r.imageP99); }},
+        {"image_bad_fraction", [](const BenchRow& r) { return number(r.imageBadFraction); }},
+        {"gl_errors", [](const BenchRow& r) { return number(r.glErrors); }},
+    };
+    return columns;
+}
+
+std::vector<std::pair<const char*, std::string>> environmentFields(const BenchEnvironment& e)
+{
+    return {{"cpu", e.machine.cpuModel},
+            {"cores", std::to_string(e.machine.cores)},
+            {"lp_num_threads", e.machine.llvmpipeThreads},
+            {"gl_vendor", e.glVendor},
+            {"gl_renderer", e.glRenderer},
+            {"gl_version", e.glVersion}};
+}
+
+std::string csvField(const std::string& value)
+{
+    if (value.find_first_of(",\"\n") == std::string::npos) return value;
+    std::string quoted = "\"";
+    for (char c : value)
+        quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return quoted + "\"";
+}
+
+std::string jsonString(const std::string& value)
+{
+    std::string quoted = "\"";
+    for (char c : value)
+    {
+        if (c == '"' || c == '\\')
+            quoted += std::string("\\") + c;
+        else if (static_cast<unsigned char>(c) < 0x20)
+        {
+            std::ostringstream escape;
+            escape << "\\u" << std::hex << std::setw(4) << std::setfill('0') << int(c);
+            quoted += escape.str();
+        }
+        else
+            quoted += c;
+    }
+    return quoted + "\"";
+}
+
+} // namespace
+
+double BenchRow::frameRatio() const
+{
+    return plainFrameMs.median > 0.0 ? frameMs.median / plainFrameMs.median : NAN;
+}
+
+double BenchRow::raysPerSecond() const
+{
+    return passMs.median > 0.0 ? double(reflectionRays) / (passMs.median * 1e-3) : NAN;
+}
+
+double BenchRow::firstRaysPerSecond() const
+{
+    return passMs.median > 0.0 ? double(mirrorPixels) / (passMs.median * 1e-3) : NAN;
+}
+
+void writeCsv(std::ostream& out, const BenchEnvironment& environment,
+              const std::vector<BenchRow>& rows)
+{
+    const auto fields = environmentFields(environment);
+    std::string header;
+    for (const Column& column : benchColumns())
+        header += (header.empty() ? "" : ",") + std::string(column.name);
+    for (const auto& field : fields)
+        header += std::string(",") + field.first;
+    out << header << "\n";
+    for (const BenchRow& row : rows)
+    {
+        std::string line;
+        for (const Column& column : benchColumns())
+            line += (line.empty() ? "" : ",") + csvField(column.value(row).csv());
+        for (const auto& field : fields)
+            line += "," + csvField(field.second);
+        out << line << "\n";
+    }
+}
+
+void writeJson(std::ostream& out, const BenchEnvironment& environment,
+               const std::vector<BenchRow>& rows)
+{
+    out << "{\n  \"environment\": {";
+    bool first = true;
+    for (const auto& field : environmentFields(environment))
+    {
+        out << (first ? "\n" : ",\n") << "    " << jsonString(field.first) << ": "
+            << jsonString(field.second);
+        first = false;
+    }
+    out << "\n  },\n  \"rows\": [";
+    for (std::size_t r = 0; r < rows.size(); ++r)
+    {
+        out << (r ? ",\n" : "\n") << "    {";
+        bool firstCell = true;
+        for (const Column& column : benchColumns())
+        {
+            const Cell cell = column.value(rows[r]);
+            const std::string value = cell.kind == Cell::Text     ? jsonString(cell.text)
+                                      : cell.kind == Cell::Number ? cell.text
+                                                                  : std::string("null");
+            out << (firstCell ? "" : ", ") << jsonString(column.name) << ": " << value;
+            firstCell = false;
+        }
+        out << "}";
+    }
+    out << "\n  ]\n}\n";
+}
+
+} // namespace osgrt::bench

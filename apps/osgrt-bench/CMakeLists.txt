@@ -1,0 +1,30 @@
+# osgrt-bench: speed against accuracy of the reflection pass. It compares with the CPU
+# reference tracer (tests/reference), so it needs OpenEXR 3 like the reference does.
+find_package(OpenEXR 3 CONFIG QUIET)
+if(NOT OpenEXR_FOUND)
+  message(STATUS "osgrt-bench is not built: it needs the reference tracer (OpenEXR 3)")
+  return()
+endif()
+
+# The measuring parts, also used by the plugin's debug-output test.
+add_library(osgrt_bench STATIC
+  Accuracy.cpp
+  BenchOptions.cpp
+  BenchReport.cpp
+  GpuPassTimer.cpp
+  MachineInfo.cpp
+  SceneViews.cpp
+  Spread.cpp
+  TimedRender.cpp)
+target_compile_definitions(osgrt_bench PRIVATE
+  OSGRT_BENCH_SCENE_FOLDER="${PROJECT_SOURCE_DIR}/scenes"
+  OSGRT_BENCH_VIEWS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/scene-views.txt")
+target_include_directories(osgrt_bench PUBLIC
+  "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/tests/reference")
+# osgRaytrace::headless first: it brings OSG after libOSMesa (see headless/CMakeLists.txt).
+target_link_libraries(osgrt_bench PUBLIC osgRaytrace::headless osgRaytrace::cli
+                                         osgrt_reference_tracer osgRaytrace::graph)
+
+add_executable(osgrt-bench main.cpp)
+target_link_libraries(osgrt-bench PRIVATE osgrt_bench)
+install(TARGETS osgrt-bench RUNTIME DESTINATION "${OSGRT_INSTALL_BINDIR}")

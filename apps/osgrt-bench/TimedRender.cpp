@@ -1,0 +1,77 @@
+#include "TimedRender.h"
+
+#include "cli/SceneLoader.h"
+#include "graph/RaytraceGraph.h"
+#include "headless/FramebufferCapture.h"
+#include "headless/HeadlessViewer.h"
+
+#include <osg/Group>
+#include <osgGA/TrackballManipulator>
+#include <osgViewer/Viewer>
+
+#include <chrono>
+
+namespace osgrt::bench
+{
+
+RenderResult renderTimed(const RenderRequest& request)
+{
+    RenderResult result;
+    const SceneLoadResult loaded = loadScene(request.sceneFile, request.readerOptions);
+    if (loaded.status != SceneLoadStatus::Loaded)
+    {
+        result.error = loaded.error;
+        return result;
+    }
+
+    // The timer's cull callback goes on a group of our own, not on the loaded root, whose
+    // callbacks belong to the plugin.
+    osg::ref_ptr<osg::Group> timed = new osg::Group;
+    timed->addChild(loaded.scene.get());
+
+    osgViewer::Viewer viewer;
+    if (request.homeCamera) viewer.setCameraManipulator(new osgGA::TrackballManipulator);
+    viewer.setSceneData(timed.get());
+    HeadlessSettings settings;
+    settings.width = request.width;
+    settings.height = request.height;
+    osg::ref_ptr<OSMesaGraphicsContext> context =
+        setUpHeadlessViewer(viewer, settings, result.error);
+    if (!context) return result;
+    if (!request.homeCamera)
+        viewer.getCamera()->setViewMatrixAsLookAt(request.eye, request.center, request.up);
+    osg::ref_ptr<GpuPassTimer> timer = new GpuPassTimer(reflectionPassBinNumber);
+    timer->install(*viewer.getCamera(), *timed);
+
+    viewer.realize();
+    if (!viewer.isRealized() || !context->makeCurrent())
+    {
+        result.error = "cannot use the offscreen OpenGL context: " + context->getError();
+        return result;
+    }
+    result.gl = queryCurrentGLInfo();
+    context->releaseContext();
+
+    viewer.frame();
+    timer->clear();
+    for (unsigned int frame = 0; frame < request.frames; ++frame)
+    {
+        const auto start = std::chrono::steady_clock::now();
+        viewer.frame();
+        const std::chrono::duration<double, std::milli> wall =
+            std::chrono::steady_clock::now() - start;
+        result.wallMs.push_back(wall.count());
+    }
+    result.gpuTimes = timer->frames();
+
+    result.image = captureFramebuffer(*viewer.getCamera(), result.error);
+    if (!result.image)
+    {
+        result.error = "'" + request.sceneFile + "': cannot read the frame back: " + result.error;
+        return result;
+    }
+    result.ok = true;
+    return result;
+}
+
+} // namespace osgrt::bench

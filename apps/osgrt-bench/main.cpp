@@ -1,0 +1,293 @@
+// osgrt-bench: speed against accuracy of the raytrace plugin's reflection pass, per scene and
+// intersection method. See benchUsage() in BenchOptions.cpp for the command line and README.md
+// for what each number means.
+
+#include "Accuracy.h"
+#include "BenchOptions.h"
+#include "BenchReport.h"
+#include "MachineInfo.h"
+#include "SceneViews.h"
+#include "TimedRender.h"
+
+#include "cli/SceneLoader.h"
+#include "collect/SceneCollector.h"
+#include "headless/GLErrorCounter.h"
+#include "options/RaytraceOptions.h"
+#include "tracer/ReferenceRenderer.h"
+#include "tracer/ViewerCamera.h"
+
+#include <osgDB/FileNameUtils>
+#include <osgDB/FileUtils>
+
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+namespace
+{
+
+const char* const program = "osgrt-bench";
+
+enum ExitCode
+{
+    EXIT_OK = 0,
+    EXIT_FAILED = 1,
+    EXIT_USAGE = 2,
+    EXIT_OUTPUT = 7
+};
+
+using namespace osgrt;
+using namespace osgrt::bench;
+
+/// Every *.osgt of the bundled scene folder, sorted; those without mirrors are skipped later.
+std::vector<std::string> bundledScenes()
+{
+    std::vector<std::string> scenes;
+    for (const std::string& name : osgDB::getSortedDirectoryContents(sceneFolder()))
+        if (osgDB::getLowerCaseFileExtension(name) == "osgt")
+            scenes.push_back(osgDB::concatPaths(sceneFolder(), name));
+    return scenes;
+}
+
+std::vector<double> frameTimes(const RenderResult& render, bool reflectionPass)
+{
+    std::vector<double> times;
+    for (const GpuFrameTime& time : render.gpuTimes)
+        times.push_back(reflectionPass ? time.reflectionPassMs : time.frameMs);
+    return times;
+}
+
+/// Everything the bench needs of one scene that does not depend on the method.
+struct SceneBaseline
+{
+    reference::ReferenceImages reference;
+    RenderResult plain;
+};
+
+class Bench
+{
+public:
+    Bench(const BenchOptions& options, const std::map<std::string, SceneView>& views)
+        : _options(options), _views(views)
+    {
+        _glErrors = installGLErrorCounter();
+        _environment.machine = queryMachineInfo();
+    }
+    ~Bench() { _glErrors->uninstall(); }
+
+    /// Measures every method on `sceneFile`; false when something failed (printed).
+    bool measureScene(const std::string& sceneFile, bool skipWithoutMirrors)
+    {
+        RaytraceOptions settings;
+        std::string error;
+        applyRaytraceOptions(raytraceOptions(""), settings, error);
+
+        const SceneLoadResult loaded = loadScene(sceneFile, "");
+        if (loaded.status != SceneLoadStatus::Loaded) return fail(loaded.error);
+        CollectOptions collectOptions;
+        collectOptions.reflectRules = settings.reflectRules;
+        const CollectedScene collected = collectScene(*loaded.scene, collectOptions);
+        if (collected.reflectiveDrawableCount() == 0)
+        {
+            if (skipWithoutMirrors) return true;
+            return fail("'" + sceneFile + "' has no reflective object to measure");
+        }
+
+        SceneBaseline baseline;
+        const auto view = _views.find(osgDB::getSimpleFileName(sceneFile));
+        _view = view == _views.end() ? nullptr : &view->second;
+        reference::CameraRequest request;
+        request.width = _options.width;
+        request.height = _options.height;
+        if (_view)
+        {
+            request.home = false;
+            request.eye = _view->eye;
+            request.center = _view->center;
+            request.up = _view->up;
+        }
+        reference::ViewerCamera camera;
+        if (!reference::ViewerCamera::create(*loaded.scene, request, camera, error))
+            return fail("'" + sceneFile + "': " + error);
+        baseline.reference = reference::renderReference(collected, camera, settings.depth);
+        baseline.plain = render(sceneFile, "", _options.frames);
+        if (!baseline.plain.ok) return fail(baseline.plain.error);
+
+        bool ok = true;
+        for (const std::string& method : methods())
+            ok = measureMethod(sceneFile, method, settings.depth, baseline) && ok;
+        return ok;
+    }
+
+    bool write() const
+    {
+        if (!_options.csvFile.empty())
+        {
+            std::ofstream csv(_options.csvFile);
+            writeCsv(csv, _environment, _rows);
+            if (!csv) return false;
+        }
+        if (!_options.jsonFile.empty())
+        {
+            std::ofstream json(_options.jsonFile);
+            writeJson(json, _environment, _rows);
+            if (!json) return false;
+        }
+        return true;
+    }
+
+private:
+    /// The bench's options for `method` (none: only what every method shares), then --options.
+    std::string raytraceOptions(const std::string& method) const
+    {
+        std::string options = "mode=shader-reflective";
+        if (!method.empty()) options += " method=" + method;
+        if (!_options.extraOptions.empty()) options += " " + _options.extraOptions;
+        return options;
+    }
+
+    std::vector<std::string> methods() const
+    {
+        if (!_options.methods.empty()) return _options.methods;
+        std::vector<std::string> names;
+        for (IntersectionMethod method : allIntersectionMethods())
+            names.push_back(intersectionMethodName(method));
+        return names;
+    }
+
+    RenderResult render(const std::string& file, const std::string& readerOptions,
+                        unsigned int frames)
+    {
+        RenderRequest request;
+        request.sceneFile = file;
+        request.readerOptions = readerOptions;
+        request.width = _options.width;
+        request.height = _options.height;
+        request.frames = frames;
+        if (_view)
+        {
+            request.homeCamera = false;
+            request.eye = _view->eye;
+            request.center = _view->center;
+            request.up = _view->up;
+        }
+        RenderResult result = renderTimed(request);
+        if (result.ok && _environment.glRenderer.empty())
+        {
+            _environment.glVendor = result.gl.vendor;
+            _environment.glRenderer = result.gl.renderer;
+            _environment.glVersion = result.gl.version;
+        }
+        return result;
+    }
+
+    bool measureMethod(const std::string& sceneFile, const std::string& method, int depth,
+                       const SceneBaseline& baseline)
+    {
+        const std::string options = raytraceOptions(method);
+        const std::string raytraceFile = sceneFile + ".raytrace";
+        _glErrors->reset();
+        const RenderResult timed = render(raytraceFile, options, _options.frames);
+        if (!timed.ok) return fail(timed.error);
+        const RenderResult debug = render(raytraceFile, options + " debug=first-hit", 1);
+        if (!debug.ok) return fail(debug.error);
+
+        BenchRow row;
+        row.scene = osgDB::getSimpleFileName(sceneFile);
+        row.method = method;
+        row.options = options;
+        row.view = _view ? _view->text : "home";
+        row.width = _options.width;
+        row.height = _options.height;
+        row.depth = depth;
+        row.frames = _options.frames;
+        row.frameMs = spreadOf(frameTimes(timed, false));
+        row.passMs = spreadOf(frameTimes(timed, true));
+        row.plainFrameMs = spreadOf(frameTimes(baseline.plain, false));
+        row.wallFrameMs = spreadOf(timed.wallMs);
+
+        const reference::ReferenceImages& reference = baseline.reference;
+        const FirstHitAgreement hits = compareFirstHits(
+            toFloatImage(*debug.image), reference.reflectionFirstHit, reference.reflectiveMask);
+        row.mirrorPixels = hits.gpuMirrorPixels;
+        row.reflectionRays = hits.gpuReflectionRays;
+        row.comparedPixels = hits.comparedPixels;
+        row.hitDisagreement = hits.hitDisagreementFraction();
+        row.drawableDisagreement = hits.drawableDisagreementFraction();
+        row.tRelativeErrorMedian = hits.tRelativeErrorMedian;
+        row.tRelativeErrorMax = hits.tRelativeErrorMax;
+        const reference::ErrorMetrics image = mirrorImageError(
+            toFloatImage(*timed.image), reference.colour, reference.reflectiveMask);
+        row.imageRmse = image.rmse;
+        row.imageP99 = image.p99Abs;
+        row.imageBadFraction = image.badFraction;
+        row.glErrors = _glErrors->getCount();
+
+        std::cout << program << ": " << row.scene << " " << method << ": frame "
+                  << row.frameMs.median << " ms (plain " << row.plainFrameMs.median
+                  << " ms), reflection pass " << row.passMs.median << " ms, "
+                  << row.raysPerSecond() / 1e6 << " M rays/s, first hits differ "
+                  << 100.0 * row.hitDisagreement << " %, mirror RMSE " << row.imageRmse
+                  << ", GL errors " << row.glErrors << std::endl;
+        _rows.push_back(row);
+        if (row.glErrors > 0)
+            return fail("'" + raytraceFile + "' method=" + method + ": " +
+                        std::to_string(row.glErrors) + " OpenGL error(s)");
+        return true;
+    }
+
+    static bool fail(const std::string& message)
+    {
+        std::cerr << program << ": " << message << std::endl;
+        return false;
+    }
+
+    const BenchOptions& _options;
+    const std::map<std::string, SceneView>& _views;
+    const SceneView* _view = nullptr; ///< the current scene's, null for the home view
+    osg::ref_ptr<GLErrorCounter> _glErrors;
+    BenchEnvironment _environment;
+    std::vector<BenchRow> _rows;
+};
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    BenchOptions options;
+    std::string error;
+    switch (parseBenchOptions(argc, argv, options, error))
+    {
+    case BenchParse::ShowHelp:
+        std::cout << benchUsage();
+        return EXIT_OK;
+    case BenchParse::Invalid:
+        std::cerr << program << ": " << error << " (see " << program << " --help)" << std::endl;
+        return EXIT_USAGE;
+    case BenchParse::Run:
+        break;
+    }
+
+    const bool bundled = options.scenes.empty();
+    const std::vector<std::string> scenes = bundled ? bundledScenes() : options.scenes;
+    std::map<std::string, SceneView> views;
+    if (!readSceneViews(options.viewsFile, views, error))
+    {
+        std::cerr << program << ": " << error << std::endl;
+        return EXIT_USAGE;
+    }
+    Bench bench(options, views);
+    bool ok = !scenes.empty();
+    if (scenes.empty())
+        std::cerr << program << ": no scene in '" << sceneFolder() << "'" << std::endl;
+    for (const std::string& scene : scenes)
+        ok = bench.measureScene(scene, bundled) && ok;
+    if (!bench.write())
+    {
+        std::cerr << program << ": cannot write '" << options.csvFile << "' or '"
+                  << options.jsonFile << "'" << std::endl;
+        return EXIT_OUTPUT;
+    }
+    return ok ? EXIT_OK : EXIT_FAILED;
+}
