@@ -123,3 +123,17 @@ osgrt_add_test(NAME raytrace_osgviewer_shows_mirrors_under_xvfb
           $<TARGET_FILE:masked_difference_check> $<TARGET_FILE:image_statistics_check>
           "${scenes}"
   NEEDS_FORK LABELS raytrace TIMEOUT 200)
+
+# The debug= outputs against the reference's rays; needs osgrt-bench's renderer (OpenEXR 3).
+if(TARGET osgrt_bench)
+  add_executable(debug_output_matches_reference_rays debug_output_matches_reference_rays.cpp)
+  target_link_libraries(debug_output_matches_reference_rays PRIVATE osgrt_bench)
+  # The home view of default.osgt, and a view between the facing mirrors, where rays bounce.
+  osgrt_add_test(NAME raytrace_debug_output_matches_reference_rays_default
+    COMMAND debug_output_matches_reference_rays "${scenes}/default.osgt"
+    NEEDS_FORK LABELS raytrace)
+  osgrt_add_test(NAME raytrace_debug_output_matches_reference_rays_facing_mirrors
+    COMMAND debug_output_matches_reference_rays "${scenes}/facing-mirrors.osgt"
+            -0.35,-0.9,0.9,0,0.98,0.55,0,0,1
+    NEEDS_FORK LABELS raytrace)
+endif()
