@@ -1,0 +1,15 @@
+# osgrt-bench and the README numbers it produces (label "bench").
+osgrt_add_test(NAME bench_readme_table_matches_csv
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/readme_table_matches_csv.sh" "${PROJECT_SOURCE_DIR}"
+  LABELS bench)
+
+if(NOT TARGET osgrt-bench)
+  osgrt_add_test(NAME bench_needs_openexr
+    COMMAND sh -c "echo 'skipped: osgrt-bench needs OpenEXR 3 (the reference tracer)'; exit 77"
+    LABELS bench)
+  return()
+endif()
+osgrt_add_test(NAME bench_writes_one_row_per_scene_and_method
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/bench_writes_one_row_per_scene_and_method.sh"
+          $<TARGET_FILE:osgrt-bench>
+  NEEDS_FORK LABELS bench TIMEOUT 600)

@@ -1,0 +1,50 @@
+#!/bin/sh
+# osgrt-bench at a tiny size with one frame: the CSV and JSON hold exactly one row per bundled
+# scene with mirrors and per intersection method, every timing, ray count and rate finite and
+# positive, every error finite and >= 0, no GL error, and the machine and GL renderer recorded.
+# No timing threshold: the numbers' size depends on the machine.
+# usage: bench_writes_one_row_per_scene_and_method.sh BENCH
+set -u
+bench=$1
+work=$(mktemp -d) || exit 1
+trap 'rm -rf "$work"' EXIT
+"$bench" --size 40x30 --frames 1 --csv "$work/bench.csv" --json "$work/bench.json" || {
+  echo "FAIL: osgrt-bench exited $?"; exit 1; }
+python3 - "$work/bench.csv" "$work/bench.json" <<'PY'
+import csv, json, math, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+document = json.load(open(sys.argv[2]))
+failures = []
+def check(condition, what):
+    print(("ok:   " if condition else "FAIL: ") + what)
+    if not condition:
+        failures.append(what)
+# The bundled scenes with mirrors (scenes/README.md); lit-quad.osgt has none.
+scenes = {"cornell-box.osgt", "curved-mirror-textures.osgt", "default.osgt",
+          "facing-mirrors.osgt", "several-lights.osgt", "sixteen-textures.osgt"}
+pairs = [(r["scene"], r["method"]) for r in rows]
+methods = {r["method"] for r in rows}
+check({"barycentric", "geometric"} <= methods, "both intersection methods measured: %s" % sorted(methods))
+check(len(pairs) == len(set(pairs)), "no scene and method twice")
+check(set(pairs) == {(s, m) for s in scenes for m in methods},
+      "one row per scene with mirrors and method (%d rows)" % len(rows))
+check(len(document["rows"]) == len(rows), "the JSON has the CSV's rows")
+positive = ["frame_ms_median", "frame_ms_min", "frame_ms_max", "pass_ms_median", "pass_ms_min",
+            "pass_ms_max", "plain_frame_ms_median", "frame_ratio", "wall_frame_ms_median",
+            "mirror_pixels", "reflection_rays", "rays_per_s", "first_rays_per_s",
+            "compared_pixels"]
+errors = ["hit_disagreement", "drawable_disagreement", "t_rel_error_median", "t_rel_error_max",
+          "image_rmse", "image_p99", "image_bad_fraction"]
+for r in rows:
+    name = r["scene"] + " " + r["method"]
+    bad = [c for c in positive if not (math.isfinite(float(r[c])) and float(r[c]) > 0)]
+    check(not bad, name + ": finite positive " + (", ".join(bad) if bad else "speed and ray counts"))
+    bad = [c for c in errors if not (math.isfinite(float(r[c])) and float(r[c]) >= 0)]
+    check(not bad, name + ": finite errors " + (", ".join(bad) if bad else ">= 0"))
+    check(float(r["reflection_rays"]) >= float(r["mirror_pixels"]), name + ": rays >= mirror pixels")
+    check(r["gl_errors"] == "0", name + ": no GL error")
+    check(r["gl_renderer"] != "" and r["cpu"] != "" and int(r["cores"]) > 0,
+          name + ": GL renderer and machine recorded")
+check(document["environment"]["gl_renderer"] == rows[0]["gl_renderer"], "JSON environment")
+sys.exit(1 if failures else 0)
+PY
