@@ -9,4 +9,12 @@ std::vector<const PackedBuffer*> PackedScene::buffers() const
             &vertexTexCoords, &vertexColors,      &textureTexels};
 }
 
+std::vector<TextureBufferRequirement> PackedScene::requirements() const
+{
+    std::vector<TextureBufferRequirement> result;
+    for (const PackedBuffer* buffer : buffers())
+        result.push_back(buffer->requirement);
+    return result;
+}
+
 } // namespace osgrt

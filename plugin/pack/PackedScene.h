@@ -2,6 +2,7 @@
 #define OSGRT_PACK_PACKEDSCENE_H
 
 #include "pack/PackStats.h"
+#include "pack/TextureBufferLimit.h"
 #include "pack/TriangleLayout.h"
 
 #include <osg/Image>
@@ -28,6 +29,9 @@ struct PackedBuffer
     std::size_t slotCount = 0;
     osg::ref_ptr<osg::Image> image;
     osg::ref_ptr<osg::TextureBuffer> texture;
+    /// What it holds and the texels it needs, for the check against the rendering context's
+    /// GL_MAX_TEXTURE_BUFFER_SIZE (ContextSupportCallback), which is known only at draw time.
+    TextureBufferRequirement requirement;
 };
 
 /// The output of stage 2: the scene in the layout of shaders/scene_layout.glsl, ready to bind
@@ -63,8 +67,15 @@ struct PackedScene
 
     PackStats stats;
 
+    /// Problems that did not stop packing (a texture packed untextured, and why), one sentence
+    /// each, for the caller to report with the name of the file.
+    std::vector<std::string> warnings;
+
     /// The six buffers, in the order of the table in shaders/scene_layout.glsl.
     std::vector<const PackedBuffer*> buffers() const;
+
+    /// The six buffers' requirements, in the same order.
+    std::vector<TextureBufferRequirement> requirements() const;
 };
 
 } // namespace osgrt

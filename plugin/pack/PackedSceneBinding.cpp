@@ -9,13 +9,25 @@ namespace osgrt
 
 void bindPackedScene(const PackedScene& packed, osg::StateSet& stateSet, unsigned int firstUnit)
 {
+    bindPackedSceneTextures(packed, stateSet, firstUnit);
+    bindPackedSceneUniforms(packed, stateSet, firstUnit);
+}
+
+void bindPackedSceneTextures(const PackedScene& packed, osg::StateSet& stateSet,
+                             unsigned int firstUnit)
+{
     unsigned int unit = firstUnit;
     for (const PackedBuffer* buffer : packed.buffers())
-    {
-        stateSet.setTextureAttributeAndModes(unit, buffer->texture.get(), osg::StateAttribute::ON);
-        stateSet.addUniform(new osg::Uniform(buffer->samplerName, int(unit)));
-        ++unit;
-    }
+        stateSet.setTextureAttributeAndModes(unit++, buffer->texture.get(),
+                                             osg::StateAttribute::ON);
+}
+
+void bindPackedSceneUniforms(const PackedScene& packed, osg::StateSet& stateSet,
+                             unsigned int firstUnit)
+{
+    unsigned int unit = firstUnit;
+    for (const PackedBuffer* buffer : packed.buffers())
+        stateSet.addUniform(new osg::Uniform(buffer->samplerName, int(unit++)));
 
     const struct
     {

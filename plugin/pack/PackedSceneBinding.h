@@ -22,6 +22,13 @@ constexpr unsigned int packedSceneTextureUnits = 6;
 /// apply; the project's OSG fork (patch 0001) declares no mode for TextureBuffer.
 void bindPackedScene(const PackedScene& packed, osg::StateSet& stateSet, unsigned int firstUnit);
 
+/// bindPackedScene's two halves: the uniforms, which cost nothing where no program reads them,
+/// and the six buffer textures, which a context uploads as soon as it compiles the StateSet.
+void bindPackedSceneUniforms(const PackedScene& packed, osg::StateSet& stateSet,
+                             unsigned int firstUnit);
+void bindPackedSceneTextures(const PackedScene& packed, osg::StateSet& stateSet,
+                             unsigned int firstUnit);
+
 } // namespace osgrt
 
 #endif

@@ -23,6 +23,7 @@ PackedBuffer allocateBuffer(const TextureBufferRequirement& requirement, const c
     PackedBuffer buffer;
     buffer.samplerName = sampler;
     buffer.slotCount = requirement.texels;
+    buffer.requirement = requirement;
     const bool bytes = requirement.bytesPerTexel == layout::texelSlotBytes;
     buffer.internalFormat = bytes ? GLenum(GL_RGBA8) : GLenum(GL_RGBA32F_ARB);
     buffer.image = new osg::Image;
@@ -113,6 +114,7 @@ bool packScene(const CollectedScene& scene, GLint maxTextureBufferTexels, Packed
         result.drawableTexture.push_back(entry.textureIndex);
     }
     fillStats(scene, plan, result.stats);
+    result.warnings = plan.warnings;
     packed = result;
     return true;
 }

@@ -3,7 +3,6 @@
 #include "pack/SceneLayout.h"
 
 #include <osg/BoundingBox>
-#include <osg/Notify>
 
 #include <algorithm>
 #include <climits>
@@ -55,10 +54,10 @@ ScenePlan planScene(const CollectedScene& scene, TriangleLayout triangleLayout)
             {
                 ++plan.texturesRejected;
                 if (warned.insert(drawable.texture.get()).second)
-                    OSG_WARN << "osgRaytrace: " << drawableName(drawable, d)
-                             << " is packed untextured, as is every other drawable using its "
-                                "texture: "
-                             << reason << std::endl;
+                    plan.warnings.push_back(drawableName(drawable, d) +
+                                            " is packed untextured, as is every other drawable "
+                                            "using its texture: " +
+                                            reason);
             }
         }
         if (entry.textureIndex >= 0)

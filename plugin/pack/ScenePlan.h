@@ -44,10 +44,14 @@ struct ScenePlan
     std::size_t drawableRecordsStart = 0;
     std::size_t textureRecordsStart = 0;
     std::size_t recordSlots = 0;
+
+    /// One sentence per texture that cannot be packed (PackedScene::warnings).
+    std::vector<std::string> warnings;
 };
 
-/// The sizing pass of packScene: deduplicates materials and textures (warning once per texture
-/// that cannot be packed, whose drawables then count as untextured), assigns every drawable its
+/// The sizing pass of packScene: deduplicates materials and textures (one warning in
+/// `ScenePlan::warnings` per texture that cannot be packed, whose drawables then count as
+/// untextured), assigns every drawable its
 /// first triangle and texcoord/colour offsets, places the record blocks and picks the rebasing
 /// origin. Allocates nothing large.
 ScenePlan planScene(const CollectedScene& scene, TriangleLayout triangleLayout);

@@ -11,8 +11,8 @@ bool checkTextureBufferLimit(const std::vector<TextureBufferRequirement>& requir
 {
     if (maxTexels <= 0)
     {
-        error = "cannot pack the scene: GL_MAX_TEXTURE_BUFFER_SIZE of " +
-                std::to_string(maxTexels) + " texels is not a usable limit";
+        error = "GL_MAX_TEXTURE_BUFFER_SIZE of " + std::to_string(maxTexels) +
+                " texels is not a usable limit";
         return false;
     }
     std::ostringstream problems;
@@ -28,15 +28,15 @@ bool checkTextureBufferLimit(const std::vector<TextureBufferRequirement>& requir
         problems << (fits ? "" : "; ") << "buffer texture " << requirement.buffer << " ("
                  << requirement.contents << ") needs " << requirement.texels << " texels (" << bytes
                  << " bytes) but ";
-        if (requirement.texels > std::size_t(maxTexels))
-            problems << "GL_MAX_TEXTURE_BUFFER_SIZE is " << maxTexels << " texels";
-        else if (overInt)
+        if (overInt)
             problems << "GLSL int texel indices end at " << INT_MAX;
+        else if (requirement.texels > std::size_t(maxTexels))
+            problems << "GL_MAX_TEXTURE_BUFFER_SIZE is " << maxTexels << " texels";
         else
             problems << "an osg::Image holds at most " << UINT_MAX << " bytes";
         fits = false;
     }
-    if (!fits) error = "cannot pack the scene: " + problems.str();
+    if (!fits) error = problems.str();
     return fits;
 }
 

@@ -30,7 +30,7 @@ int main()
         packed.triangleCount = -7; // must survive a failed packScene
         std::string error;
         CHECK(!osgrt::packScene(scene, 41, packed, error));
-        CHECK(contains(error, "cannot pack the scene"));
+        CHECK(contains(error, "buffer texture osgrt_sceneRecords"));
         CHECK(contains(error, "osgrt_trianglePositions (vertex positions of 14 triangles) needs "
                               "42 texels (672 bytes) but GL_MAX_TEXTURE_BUFFER_SIZE is 41 texels"));
         CHECK(contains(error, "osgrt_triangleNormals"));

@@ -80,6 +80,9 @@ int main()
             CHECK_EQ(decoder.drawable(4).texCoordOffset, -1);
             CHECK_EQ(decoder.drawable(5).texCoordOffset, 12);
             CHECK_EQ(packed.stats.texturesRejected, 1u);
+            CHECK_EQ(packed.warnings.size(), std::size_t(1));
+            CHECK(!packed.warnings.empty() &&
+                  packed.warnings[0].find("is packed untextured") != std::string::npos);
             CHECK_EQ(packed.stats.texturedTriangles, 6u);
             CHECK_EQ(packed.vertexTexCoords.slotCount, 9u); // 18 texcoords
         }
