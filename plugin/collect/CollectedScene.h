@@ -177,6 +177,10 @@ struct CollectedScene
     std::vector<CollectedDrawable> drawables;
     std::vector<CollectedLight> lights;
     CollectStats stats;
+    /// Problems that did not stop collection (a drawable skipped, a ReflectionCoefficient
+    /// rejected), one sentence each naming the node or drawable, for the caller to report with
+    /// the name of the file.
+    std::vector<std::string> warnings;
 
     std::size_t triangleCount() const;
     std::size_t reflectiveDrawableCount() const;

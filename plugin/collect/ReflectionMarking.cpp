@@ -43,8 +43,8 @@ UserCoefficient readUserCoefficient(const osg::Object& object, float& value, std
 
 ReflectionMarking::ReflectionMarking(std::vector<ReflectRule> rules) : _rules(std::move(rules)) {}
 
-std::optional<float> ReflectionMarking::ownCoefficient(const osg::Node& node,
-                                                       CollectStats& stats) const
+std::optional<float> ReflectionMarking::ownCoefficient(const osg::Node& node, CollectStats& stats,
+                                                       std::vector<std::string>& warnings) const
 {
     for (auto rule = _rules.rbegin(); rule != _rules.rend(); ++rule)
         if (matchesGlob(rule->nameGlob, node.getName())) return rule->coefficient;
@@ -57,11 +57,10 @@ std::optional<float> ReflectionMarking::ownCoefficient(const osg::Node& node,
         return value;
     case UserCoefficient::Invalid:
         ++stats.invalidReflectionValues;
-        OSG_WARN << "osgRaytrace: rejecting " << reflectionCoefficientName << " on "
-                 << node.className() << " \""
-                 << (node.getName().empty() ? std::string("(unnamed)") : node.getName())
-                 << "\": " << problem << "; the node inherits its parent's coefficient"
-                 << std::endl;
+        warnings.push_back(std::string("rejecting ") + reflectionCoefficientName + " on " +
+                           node.className() + " \"" +
+                           (node.getName().empty() ? std::string("(unnamed)") : node.getName()) +
+                           "\": " + problem + "; the node inherits its parent's coefficient");
         return std::nullopt;
     case UserCoefficient::Absent:
         break;

@@ -44,7 +44,8 @@ public:
     explicit ReflectionMarking(std::vector<ReflectRule> rules = {});
 
     /// The node's own coefficient, or nullopt when it inherits its parent's.
-    std::optional<float> ownCoefficient(const osg::Node& node, CollectStats& stats) const;
+    std::optional<float> ownCoefficient(const osg::Node& node, CollectStats& stats,
+                                        std::vector<std::string>& warnings) const;
 
 private:
     std::vector<ReflectRule> _rules;

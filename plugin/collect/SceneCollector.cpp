@@ -37,7 +37,7 @@ SceneCollector::SceneCollector(const CollectOptions& options)
 void SceneCollector::enter(osg::Node& node)
 {
     _state.push(node.getStateSet());
-    const std::optional<float> own = _marking.ownCoefficient(node, _scene.stats);
+    const std::optional<float> own = _marking.ownCoefficient(node, _scene.stats, _scene.warnings);
     _coefficients.push_back(own ? *own : _coefficients.back());
 }
 
@@ -163,14 +163,14 @@ void SceneCollector::collectDrawable(osg::Drawable& drawable)
         return;
     case TriangulationResult::SkippedUnreadableVertices:
         ++stats.skippedUnreadableVertices;
-        OSG_WARN << "osgRaytrace: skipping " << describe(drawable)
-                 << ": its vertex array type holds no positions" << std::endl;
+        _scene.warnings.push_back("skipping " + describe(drawable) +
+                                  ": its vertex array type holds no positions");
         return;
     case TriangulationResult::SkippedDeprecatedData:
         ++stats.skippedDeprecatedData;
-        OSG_WARN << "osgRaytrace: skipping " << describe(drawable)
-                 << ": deprecated bindings, which OSG 3.6 does not draw either "
-                 << "(call Geometry::fixDeprecatedData())" << std::endl;
+        _scene.warnings.push_back("skipping " + describe(drawable) +
+                                  ": deprecated bindings, which OSG 3.6 does not draw either "
+                                  "(call Geometry::fixDeprecatedData())");
         return;
     }
 }
@@ -191,16 +191,8 @@ CollectedScene SceneCollector::finish()
         }
     }
 
-    // Braces matter: OSG_NOTICE and OSG_INFO expand to an unbraced if statement.
-    if (_scene.stats.trianglesAccepted == 0)
-    {
-        OSG_NOTICE << "osgRaytrace: the scene has no triangles to raytrace (" << _scene.summary()
-                   << ")" << std::endl;
-    }
-    else
-    {
-        OSG_INFO << "osgRaytrace: " << _scene.summary() << std::endl;
-    }
+    // The caller tells its user about an empty scene (or bad geometry) with the file's name.
+    OSG_INFO << "osgRaytrace: " << _scene.summary() << std::endl;
 
     CollectedScene result = std::move(_scene);
     _scene = CollectedScene();

@@ -11,8 +11,11 @@
 #include <osg/UserDataContainer>
 #include <osg/ValueObject>
 
+#include <algorithm>
 #include <limits>
 #include <map>
+#include <string>
+#include <vector>
 
 namespace
 {
@@ -36,13 +39,15 @@ osg::ref_ptr<osg::Geode> geodeWith(const std::string& geodeName, const std::stri
 }
 
 std::map<std::string, float> coefficients(osg::Node& root, const osgrt::CollectOptions& options,
-                                          osgrt::CollectStats* stats = nullptr)
+                                          osgrt::CollectStats* stats = nullptr,
+                                          std::vector<std::string>* warnings = nullptr)
 {
     const osgrt::CollectedScene scene = osgrt::collectScene(root, options);
     std::map<std::string, float> byName;
     for (const osgrt::CollectedDrawable& d : scene.drawables)
         byName[d.name] = d.reflectionCoefficient;
     if (stats) *stats = scene.stats;
+    if (warnings) *warnings = scene.warnings;
     return byName;
 }
 
@@ -101,7 +106,8 @@ int main()
 
     {
         osgrt::CollectStats stats;
-        std::map<std::string, float> c = coefficients(*root, {}, &stats);
+        std::vector<std::string> warnings;
+        std::map<std::string, float> c = coefficients(*root, {}, &stats, &warnings);
         CHECK_EQ(c.size(), 9u);
         CHECK_EQ(c["a"], 0.8f);
         CHECK_EQ(c["b"], 0.5f);
@@ -113,6 +119,16 @@ int main()
         CHECK_EQ(c["plain"], 0.0f);
         CHECK_EQ(c["fromFile"], 0.95f);
         CHECK_EQ(stats.invalidReflectionValues, 3u);
+        // One warning per rejected value, naming the node, for the loader to print.
+        CHECK_EQ(warnings.size(), std::size_t(3));
+        for (const char* name : {"\"badHigh\"", "\"badNaN\"", "\"badString\""})
+            CHECK(std::any_of(warnings.begin(), warnings.end(),
+                              [&](const std::string& warning)
+                              {
+                                  return warning.find(name) != std::string::npos &&
+                                         warning.find("rejecting ReflectionCoefficient") !=
+                                             std::string::npos;
+                              }));
     }
 
     // Rules: by node name (the Geode "plain" marks its drawable), by drawable name, and a

@@ -60,6 +60,8 @@ int run(const osgrt::reference::ReferenceOptions& options)
 
     const osgrt::CollectedScene collected = osgrt::collectScene(*scene, collectOptions);
     std::cout << program << ": " << collected.summary() << std::endl;
+    for (const std::string& warning : collected.warnings)
+        std::cerr << program << ": warning: " << warning << std::endl;
 
     const auto start = std::chrono::steady_clock::now();
     const ReferenceImages images = renderReference(collected, camera, options.maxDepth);
