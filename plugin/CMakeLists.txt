@@ -1,4 +1,5 @@
 # The raytrace pseudo-loader and the pipeline stages it is built from, one folder per stage.
+add_subdirectory(messages)
 add_subdirectory(collect)
 add_subdirectory(pack)
 add_subdirectory(shadersource)
@@ -12,6 +13,7 @@ add_library(osgdb_raytrace MODULE ReaderWriterRaytrace.cpp)
 target_link_libraries(osgdb_raytrace PRIVATE osgRaytrace::keys osgRaytrace::graph
                                               osgRaytrace::options osgRaytrace::pack
                                               osgRaytrace::collect osgRaytrace::shadersource
+                                              osgRaytrace::messages
                                               osgRaytrace::osg)
 set_target_properties(osgdb_raytrace PROPERTIES
   PREFIX ""

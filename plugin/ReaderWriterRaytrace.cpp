@@ -7,6 +7,7 @@
 #include "graph/RaytraceGraph.h"
 #include "graph/RaytraceProgram.h"
 #include "keys/RaytraceKeyHandler.h"
+#include "messages/LoaderMessage.h"
 #include "options/FileNameParameters.h"
 #include "options/RaytraceOptions.h"
 #include "pack/ScenePacker.h"
@@ -17,14 +18,12 @@
 #include <osgDB/ReadFile>
 #include <osgDB/Registry>
 
+#include <climits>
+
 namespace
 {
 
-/// Packing happens at load time, before any context exists, so the real
-/// GL_MAX_TEXTURE_BUFFER_SIZE is not known yet. 2^27 texels is what Mesa and current desktop
-/// drivers report; GL only guarantees 65536 (pack/TextureBufferLimit.h), which would refuse any
-/// model over ~21800 triangles.
-constexpr GLint assumedMaxTextureBufferTexels = 1 << 27;
+using osgrt::LoaderStage;
 
 class ReaderWriterRaytrace : public osgDB::ReaderWriter
 {
@@ -65,62 +64,61 @@ public:
         std::string parameters;
         osgrt::splitFileNameParameters(osgDB::getNameLessExtension(fileName), modelFile,
                                        parameters);
-        if (modelFile.empty()) return failure("raytrace: no model file name in '" + fileName + "'");
+        if (modelFile.empty())
+            return failure(fileName, LoaderStage::Load, "no model file name before .raytrace");
 
         // File-name parameters first, then the reader options: the latter win.
         osgrt::RaytraceOptions settings;
         std::string error;
         const std::string optionString = options ? options->getOptionString() : std::string();
         if (!osgrt::applyRaytraceOptions(parameters + " " + optionString, settings, error))
-            return failure(error);
+            return failure(modelFile, LoaderStage::Options, error);
 
         osg::ref_ptr<osg::Node> model = osgDB::readRefNodeFile(modelFile, options);
         if (!model)
         {
             if (osgDB::findDataFile(modelFile, options).empty())
-                return failure("raytrace: cannot find the model file '" + modelFile + "'");
-            return failure("raytrace: the model file '" + modelFile + "' loads nothing");
+                return failure(modelFile, LoaderStage::Load, "cannot find the model file");
+            return failure(modelFile, LoaderStage::Load,
+                           "the model file loads nothing (no plugin reads it, or it is malformed)");
         }
 
         osgrt::CollectOptions collectOptions;
         collectOptions.reflectRules = settings.reflectRules;
         const osgrt::CollectedScene collected = osgrt::collectScene(*model, collectOptions);
-        const osgrt::CollectStats& stats = collected.stats;
-        if (stats.trianglesDroppedNonFinite + stats.trianglesDroppedDegenerate +
-                stats.trianglesDroppedBadIndex >
-            0)
+        reportCollection(modelFile, collected);
+        if (collected.stats.trianglesAccepted == 0)
         {
-            // The collector's summary with these counts is OSG_INFO; bad geometry deserves a
-            // notice that names the file.
-            OSG_NOTICE << "raytrace: '" << modelFile << "': dropped "
-                       << stats.trianglesDroppedNonFinite << " non-finite, "
-                       << stats.trianglesDroppedDegenerate << " degenerate and "
-                       << stats.trianglesDroppedBadIndex
-                       << " out-of-range triangles from the raytraced scene" << std::endl;
+            notice(modelFile, LoaderStage::Collect,
+                   "no triangles to raytrace (" + collected.summary() +
+                       "); returning the model unchanged");
+            return model;
         }
         if (collected.reflectiveDrawableCount() == 0)
         {
-            OSG_NOTICE << "raytrace: no reflective object in '" << modelFile
-                       << "' (mark nodes with ReflectionCoefficient user data or use "
-                          "reflect=NAME_GLOB:COEF); returning the model unchanged"
-                       << std::endl;
+            notice(modelFile, LoaderStage::Collect,
+                   "no reflective object (mark nodes with ReflectionCoefficient user data or use "
+                   "reflect=NAME_GLOB:COEF); returning the model unchanged");
             return model;
         }
 
+        // No context exists yet: only the limits of GLSL and osg::Image apply here; pass 2 checks
+        // the context's GL_MAX_TEXTURE_BUFFER_SIZE at its first cull (ContextSupportCallback).
         osgrt::PackedScene packed;
         const osgrt::TriangleLayout triangleLayout = osgrt::readsPrecomputedRows(settings.method)
                                                          ? osgrt::TriangleLayout::BaldwinWeberRows
                                                          : osgrt::TriangleLayout::Vertices;
-        if (!osgrt::packScene(collected, assumedMaxTextureBufferTexels, packed, error,
-                              triangleLayout))
-            return failure("raytrace: " + error);
+        if (!osgrt::packScene(collected, GLint(INT_MAX), packed, error, triangleLayout))
+            return unchanged(model, modelFile, LoaderStage::Pack, error);
+        for (const std::string& warning : packed.warnings)
+            warn(modelFile, LoaderStage::Pack, warning);
         if (settings.stats) OSG_NOTICE << packed.stats.report() << std::endl;
 
         osg::ref_ptr<osg::Program> program = osgrt::createRaytraceProgram(error);
-        if (!program) return failure("raytrace: " + error);
+        if (!program) return unchanged(model, modelFile, LoaderStage::Graph, error);
 
         osgrt::RaytraceGraph graph =
-            osgrt::buildRaytraceGraph(*model, collected, packed, *program, settings);
+            osgrt::buildRaytraceGraph(*model, collected, packed, *program, settings, modelFile);
         graph.root->addEventCallback(new osgrt::RaytraceKeyHandler(graph.controls.get()));
         OSG_INFO << graph.controls->describe() << ", " << collected.reflectiveDrawableCount()
                  << " reflective of " << collected.drawables.size() << " drawables" << std::endl;
@@ -128,11 +126,50 @@ public:
     }
 
 private:
-    /// Errors are printed as warnings too: osgviewer shows only "No data loaded" otherwise.
-    static ReadResult failure(const std::string& message)
+    static void warn(const std::string& file, LoaderStage stage, const std::string& cause)
     {
+        OSG_WARN << osgrt::loaderMessage(file, stage, cause) << std::endl;
+    }
+
+    static void notice(const std::string& file, LoaderStage stage, const std::string& cause)
+    {
+        OSG_NOTICE << osgrt::loaderMessage(file, stage, cause) << std::endl;
+    }
+
+    /// Errors are printed as warnings too: osgviewer shows only "No data loaded" otherwise.
+    static ReadResult failure(const std::string& file, LoaderStage stage, const std::string& cause)
+    {
+        const std::string message = osgrt::loaderMessage(file, stage, cause);
         OSG_WARN << message << std::endl;
         return ReadResult(message);
+    }
+
+    /// A model that loaded but cannot be raytraced is still the user's model: show it.
+    static ReadResult unchanged(osg::Node* model, const std::string& file, LoaderStage stage,
+                                const std::string& cause)
+    {
+        warn(file, stage, cause + "; returning the model unchanged");
+        return model;
+    }
+
+    /// The collector's warnings, and notices for geometry it repaired or dropped.
+    static void reportCollection(const std::string& file, const osgrt::CollectedScene& collected)
+    {
+        for (const std::string& warning : collected.warnings)
+            warn(file, LoaderStage::Collect, warning);
+        const osgrt::CollectStats& stats = collected.stats;
+        if (stats.trianglesDroppedNonFinite + stats.trianglesDroppedDegenerate +
+                stats.trianglesDroppedBadIndex >
+            0)
+            notice(file, LoaderStage::Collect,
+                   "dropped " + std::to_string(stats.trianglesDroppedNonFinite) + " non-finite, " +
+                       std::to_string(stats.trianglesDroppedDegenerate) + " degenerate and " +
+                       std::to_string(stats.trianglesDroppedBadIndex) +
+                       " out-of-range triangles from the raytraced scene");
+        if (stats.drawablesWithGeneratedNormals > 0)
+            notice(file, LoaderStage::Collect,
+                   std::to_string(stats.drawablesWithGeneratedNormals) +
+                       " drawable(s) without normals: normals generated from the triangles");
     }
 };
 

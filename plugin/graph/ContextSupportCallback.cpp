@@ -1,19 +1,28 @@
 #include "graph/ContextSupportCallback.h"
 
+#include "messages/LoaderMessage.h"
+#include "pack/PackedSceneBinding.h"
+#include "pack/TextureBufferLimit.h"
+
 #include <OpenThreads/ScopedLock>
 #include <osg/GLExtensions>
+#include <osg/GraphicsContext>
 #include <osg/Notify>
 #include <osg/State>
 #include <osgUtil/CullVisitor>
 
+#include <climits>
 #include <sstream>
 
 namespace osgrt
 {
 
 ContextSupportCallback::ContextSupportCallback(osg::StateSet* passState, osg::Program* program,
-                                               osg::StateAttribute::OverrideValue programValue)
-    : _passState(passState), _program(program), _programValue(programValue)
+                                               osg::StateAttribute::OverrideValue programValue,
+                                               const PackedScene& packed, unsigned int firstUnit,
+                                               const std::string& fileName)
+    : _passState(passState), _program(program), _programValue(programValue), _packed(packed),
+      _firstUnit(firstUnit), _fileName(fileName)
 {
 }
 
@@ -33,6 +42,45 @@ std::string ContextSupportCallback::unsupportedReason(const osg::GLExtensions& e
     return reason.str();
 }
 
+std::string
+ContextSupportCallback::unsupportedReason(const ContextFindings& findings,
+                                          const std::vector<TextureBufferRequirement>& buffers)
+{
+    if (!findings.programLinked)
+        return "the reflection shaders do not build here: " + findings.programProblem;
+    std::string tooLarge;
+    if (!checkTextureBufferLimit(buffers, findings.maxTextureBufferTexels, tooLarge))
+        return "the packed scene does not fit this context: " + tooLarge;
+    return std::string();
+}
+
+bool ContextSupportCallback::probe(osg::State& state, ContextFindings& findings)
+{
+    osg::GraphicsContext* context = state.getGraphicsContext();
+    if (context && context->isCurrent())
+    {
+        findings = probeCurrentContext(state, *_program);
+        return true;
+    }
+    if (!context)
+    {
+        // A State without a GraphicsContext gives no thread to probe in; the packer has already
+        // kept every buffer within GLSL's int indices.
+        findings.maxTextureBufferTexels = GLint(INT_MAX);
+        findings.programLinked = true;
+        return true;
+    }
+    osg::ref_ptr<ContextProbeOperation>& pending = _pendingProbes[state.getContextID()];
+    if (!pending)
+    {
+        pending = new ContextProbeOperation(_program.get());
+        context->add(pending.get());
+    }
+    if (!pending->done()) return false;
+    findings = pending->findings();
+    return true;
+}
+
 void ContextSupportCallback::operator()(osg::Node* node, osg::NodeVisitor* visitor)
 {
     osgUtil::CullVisitor* cull = visitor ? visitor->asCullVisitor() : nullptr;
@@ -45,19 +93,34 @@ void ContextSupportCallback::operator()(osg::Node* node, osg::NodeVisitor* visit
     const osg::GLExtensions* extensions = state ? state->get<osg::GLExtensions>() : nullptr;
     // Without extensions the context's abilities are unknown: draw nothing this frame.
     if (!extensions) return;
-    const std::string reason = unsupportedReason(*extensions, state->getContextID());
     {
         OpenThreads::ScopedLock<OpenThreads::Mutex> lock(_mutex);
-        if (!reason.empty())
+        if (_switchedOff) return;
+        if (!_supportedContexts.count(state->getContextID()))
         {
-            OSG_WARN << "raytrace: reflections switched off: " << reason << std::endl;
-            node->setNodeMask(0);
-            return;
+            std::string reason = unsupportedReason(*extensions, state->getContextID());
+            if (reason.empty())
+            {
+                ContextFindings findings;
+                if (!probe(*state, findings)) return;
+                reason = unsupportedReason(findings, _packed.requirements());
+            }
+            if (!reason.empty())
+            {
+                OSG_WARN << loaderMessage(_fileName, LoaderStage::Context,
+                                          reason + "; reflections off, the model shows unchanged")
+                         << std::endl;
+                _switchedOff = true;
+                node->setNodeMask(0);
+                return;
+            }
+            _supportedContexts.insert(state->getContextID());
         }
-        if (!_programAttached)
+        if (!_attached)
         {
             _passState->setAttributeAndModes(_program.get(), _programValue);
-            _programAttached = true;
+            bindPackedSceneTextures(_packed, *_passState, _firstUnit);
+            _attached = true;
         }
     }
     traverse(node, visitor);

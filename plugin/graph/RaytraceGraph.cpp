@@ -28,7 +28,7 @@ const osg::Vec4 defaultClearColor(0.2f, 0.2f, 0.4f, 1.0f);
 const osg::StateAttribute::GLModeValue forced =
     osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE;
 
-/// Pass 2's state except its program, which ContextSupportCallback attaches.
+/// Pass 2's state except its program and buffer textures, which ContextSupportCallback attaches.
 void setReflectionPassState(osg::StateSet& state, const PackedScene& packed)
 {
     state.setRenderBinDetails(reflectionPassBinNumber, "RenderBin",
@@ -39,7 +39,7 @@ void setReflectionPassState(osg::StateSet& state, const PackedScene& packed)
     state.setAttributeAndModes(new osg::BlendEquation(osg::BlendEquation::FUNC_ADD), forced);
     state.setAttributeAndModes(
         new osg::BlendFunc(osg::BlendFunc::SRC_ALPHA, osg::BlendFunc::ONE_MINUS_SRC_ALPHA), forced);
-    bindPackedScene(packed, state, firstPackedSceneUnit);
+    bindPackedSceneUniforms(packed, state, firstPackedSceneUnit);
 }
 
 /// Debug values are data, not colours: they replace what pass 1 wrote instead of blending.
@@ -56,7 +56,7 @@ void setDebugOutputState(osg::StateSet& state, DebugOutput output)
 
 RaytraceGraph buildRaytraceGraph(osg::Node& model, const CollectedScene& collected,
                                  const PackedScene& packed, osg::Program& program,
-                                 const RaytraceOptions& options)
+                                 const RaytraceOptions& options, const std::string& fileName)
 {
     osg::ref_ptr<osg::Group> firstPass = new osg::Group;
     firstPass->setName("raytrace pass 1: the model");
@@ -85,7 +85,8 @@ RaytraceGraph buildRaytraceGraph(osg::Node& model, const CollectedScene& collect
     graph.controls = new RaytraceControls(options, nonReflective.get());
     osg::StateSet* state = secondPass->getOrCreateStateSet();
     setReflectionPassState(*state, packed);
-    secondPass->setCullCallback(new ContextSupportCallback(state, &program, forced));
+    secondPass->setCullCallback(new ContextSupportCallback(state, &program, forced, packed,
+                                                           firstPackedSceneUnit, fileName));
     for (osg::Uniform* control : {graph.controls->modeUniform(), graph.controls->methodUniform(),
                                   graph.controls->depthUniform()})
     {

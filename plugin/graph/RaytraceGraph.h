@@ -10,6 +10,8 @@
 #include <osg/Program>
 #include <osg/ref_ptr>
 
+#include <string>
+
 namespace osgrt
 {
 
@@ -36,15 +38,16 @@ struct RaytraceGraph
 ///
 /// Pass 2 re-rasterizes the user's own drawables under their world matrices; its vertex shader
 /// uses ftransform(), so its depth equals pass 1's and LEQUAL passes exactly on the visible
-/// surface. `program` is attached by ContextSupportCallback in the first cull, once the context
-/// is known to run it (otherwise pass 2 is switched off). Its program state is OVERRIDE so that
+/// surface. `program` and the packed scene's buffer textures are attached by
+/// ContextSupportCallback in the first cull, once the context is known to run them (otherwise
+/// pass 2 is switched off with a warning naming `fileName`). Its program state is OVERRIDE so that
 /// state on the shared drawables (a Program, blending) cannot replace it, and its bin is OVERRIDE
 /// so their bins cannot pull them out of pass 2. The root's bounding sphere is the model's
 /// (ModelBoundCallback.h), so the home view is the model's. `collected` and `packed` must describe
 /// `model` (same drawable order).
 RaytraceGraph buildRaytraceGraph(osg::Node& model, const CollectedScene& collected,
                                  const PackedScene& packed, osg::Program& program,
-                                 const RaytraceOptions& options);
+                                 const RaytraceOptions& options, const std::string& fileName);
 
 } // namespace osgrt
 

@@ -20,10 +20,11 @@ osg::ref_ptr<osg::Program> createRaytraceProgram(std::string& error)
     program->setName("osgRaytrace reflection pass");
     for (const auto& stage : stages)
     {
-        const std::string source = loadShaderWithIncludes(stage.file);
+        std::string problem;
+        const std::string source = loadShaderWithIncludes(stage.file, problem);
         if (source.empty())
         {
-            error = std::string("cannot load shader ") + stage.file;
+            error = std::string("cannot load shader ") + stage.file + ": " + problem;
             return nullptr;
         }
         osg::ref_ptr<osg::Shader> shader = new osg::Shader(stage.type, source);

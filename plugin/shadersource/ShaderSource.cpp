@@ -54,17 +54,24 @@ std::string loadShaderSource(const std::string& name)
     return std::string();
 }
 
-std::string loadShaderWithIncludes(const std::string& name)
+std::string loadShaderWithIncludes(const std::string& name, std::string& error)
 {
     const std::string source = loadShaderSource(name);
-    if (source.empty()) return source;
-    std::string error;
-    std::string expanded = expandShaderIncludes(source, name, loadShaderSource, error);
-    if (!error.empty())
+    if (source.empty())
     {
-        OSG_WARN << "osgRaytrace: " << error << std::endl;
-        return std::string();
+        error = "no shader named '" + name + "'";
+        return source;
     }
+    std::string expanded = expandShaderIncludes(source, name, loadShaderSource, error);
+    if (!error.empty()) return std::string();
+    return expanded;
+}
+
+std::string loadShaderWithIncludes(const std::string& name)
+{
+    std::string error;
+    std::string expanded = loadShaderWithIncludes(name, error);
+    if (!error.empty()) OSG_WARN << "osgRaytrace: " << error << std::endl;
     return expanded;
 }
 

@@ -23,6 +23,10 @@ std::string loadShaderSource(const std::string& name);
 /// why, when the file or an include cannot be loaded.
 std::string loadShaderWithIncludes(const std::string& name);
 
+/// loadShaderWithIncludes that leaves the include problem to the caller: an empty string and
+/// `error` saying why (the warnings of loadShaderSource still print).
+std::string loadShaderWithIncludes(const std::string& name, std::string& error);
+
 } // namespace osgrt
 
 #endif

@@ -25,6 +25,15 @@ osgrt_add_test(NAME raytrace_old_context_shows_model_without_reflections
           "${scenes}/default.osgt"
   NEEDS_FORK LABELS raytrace)
 
+# An LD_PRELOAD library that lowers the GL_MAX_TEXTURE_BUFFER_SIZE the context reports.
+add_library(max_texture_buffer_size_shim SHARED max_texture_buffer_size_shim.cpp)
+target_link_libraries(max_texture_buffer_size_shim PRIVATE ${CMAKE_DL_LIBS})
+osgrt_add_test(NAME raytrace_texture_buffer_limit_shows_model_without_reflections
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/texture_buffer_limit_shows_model_without_reflections.sh"
+          $<TARGET_FILE:osgrt-render> $<TARGET_FILE:image_difference_check>
+          $<TARGET_FILE:max_texture_buffer_size_shim> "${scenes}/default.osgt"
+  NEEDS_FORK LABELS raytrace)
+
 add_executable(runtime_keys_switch_settings runtime_keys_switch_settings.cpp)
 target_link_libraries(runtime_keys_switch_settings PRIVATE osgRaytrace::osg)
 osgrt_add_test(NAME raytrace_runtime_keys_switch_settings
@@ -89,7 +98,8 @@ target_include_directories(image_statistics_check PRIVATE
   "${PROJECT_SOURCE_DIR}/tests/reference/image")
 target_link_libraries(image_statistics_check PRIVATE osgrt_reference_image)
 
-foreach(case missing-model not-a-scene empty-scene bad-geometry no-normals bad-options)
+foreach(case missing-model no-model-name not-a-scene empty-scene no-reflective bad-coefficient
+    bad-geometry no-normals unconvertible-image broken-shader bad-options)
   osgrt_add_test(NAME raytrace_bad_input_${case}
     COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/bad_input_is_named_and_survived.sh" ${case}
             $<TARGET_FILE:osgrt-render> $<TARGET_FILE:osgrt-reference>

@@ -1,23 +1,38 @@
 #!/bin/sh
-# Bad input to the raytrace pseudo-loader, one CASE per test: the load fails (or goes on) with
-# an OSG_WARN / OSG_NOTICE line that names the file and the problem, nothing crashes, and what
-# does render has no NaN or infinite pixel.
-#   missing-model  nope.osgt.raytrace: osgrt-render exits 3, osgviewer exits 1, both print the
-#                  plugin's "cannot find the model file 'nope.osgt'"
-#   not-a-scene    a text file named .osgt: exit 4 (osgviewer 1), "the model file '…' loads nothing"
-#   empty-scene    a Group with no children: the collector's "no triangles" notice, the plugin's
-#                  "no reflective object in '…'; returning the model unchanged", and osgrt-render
-#                  refuses the empty scene (exit 4) exactly as it does without .raytrace
-#   bad-geometry   NaN vertices, a repeated vertex and collinear vertices in the mirror: counted
-#                  and dropped with a notice naming the file, the image finite, the two good
-#                  triangles of the mirror reflect the ceiling as osgrt-reference traces it
-#   no-normals     a mirror without normals: flat normals generated (the collector's summary),
-#                  the image finite and the reflection of the ceiling as osgrt-reference traces
-#                  it, which needs the generated normals to be the mirror plane's (their sign
-#                  does not change a reflection), and each mirror pixel near the ceiling's
-#                  green, which does not rely on the collector the reference shares
-#   bad-options    depth=-1, reflect=*:2 and more malformed values fail with their messages (exit
-#                  4); an empty option string loads and renders like no option at all
+# Every failure class of the raytrace pseudo-loader, one CASE per test: the load fails, or goes
+# on with the model unchanged or repaired, with exactly one message of the plugin in its one
+# format, "osgdb_raytrace: <file>: <stage>: <cause>" (OSG_WARN for problems, OSG_NOTICE for
+# information), nothing crashes, and what does render has no NaN or infinite pixel. Each case
+# prints its message as "failure class CLASS: <message>" (tools/reliability-report.sh lists them).
+#   missing-model      nope.osgt.raytrace: osgrt-render exits 3, osgviewer exits 1, both print
+#                      "nope.osgt: load: cannot find the model file"
+#   no-model-name      .raytrace alone: "load: no model file name before .raytrace"
+#   not-a-scene        a text file named .osgt (a malformed file): exit 4 (osgviewer 1),
+#                      "load: the model file loads nothing"
+#   empty-scene        a Group with no children: "collect: no triangles to raytrace", the model
+#                      unchanged, which osgrt-render refuses (exit 4) exactly as without .raytrace
+#   no-reflective      a model with no reflective object: "collect: no reflective object", and
+#                      the image is the plain model's
+#   bad-coefficient    a ReflectionCoefficient of 7: "collect: rejecting ReflectionCoefficient",
+#                      the node inherits (here: not reflective), the render goes on
+#   bad-geometry       NaN vertices, a repeated vertex and collinear vertices in the mirror: a
+#                      "collect: dropped" notice, the image finite, the two good triangles of the
+#                      mirror reflect the ceiling as osgrt-reference traces it
+#   no-normals         a mirror without normals: a "collect: ... normals generated" notice, the
+#                      image finite and the reflection of the ceiling as osgrt-reference traces
+#                      it, which needs the generated normals to be the mirror plane's (their sign
+#                      does not change a reflection), and each mirror pixel near the ceiling's
+#                      green, which does not rely on the collector the reference shares
+#   unconvertible-image  a texture whose image has data type GL_BYTE: "pack: ... is packed
+#                      untextured", the render goes on without GL errors
+#   broken-shader      OSGRT_SHADER_DIR with a fragment shader that does not compile: "context:
+#                      the reflection shaders do not build here", no GL error, the plain image
+#   bad-options        depth=-1, reflect=*:2 and more malformed values fail with their messages,
+#                      stage "options" (exit 4); an empty option string loads and renders like
+#                      no option at all
+# The contexts without buffer textures or GLSL 3.30 and the texture buffer limit have tests of
+# their own (old_context_shows_model_without_reflections.sh,
+# texture_buffer_limit_shows_model_without_reflections.sh).
 # usage: bad_input_is_named_and_survived.sh CASE RENDER REFERENCE COMPARE MASKED STATS DATA_DIR SCENES
 set -eu
 case_name=$1 render=$2 reference=$3 compare=$4 masked=$5 stats=$6 data=$7 scenes=$8
@@ -65,6 +80,29 @@ render_logged() {
     [ $code -eq 0 ] || fail "osgrt-render exit status $code"
 }
 
+# one_message CLASS LOG PATTERN: LOG holds exactly one line of the plugin, it matches
+# "^osgdb_raytrace: PATTERN" (extended regular expression), and it is printed for the report.
+one_message() {
+    count=$(grep -c "^osgdb_raytrace: " "$2")
+    [ "$count" -eq 1 ] || fail "$count osgdb_raytrace messages, not 1"
+    grep -Eq -- "^osgdb_raytrace: $3" "$2" || fail "no message matches /^osgdb_raytrace: $3/"
+    grep "^osgdb_raytrace: " "$2" | sed "s/^/failure class $1: /"
+}
+
+# refused CODE CLASS PATTERN ARG...: osgrt-render ARG... exits CODE (scene not found: 3,
+# unreadable: 4) with one_message CLASS PATTERN.
+refused() {
+    code_expected=$1 class=$2 pattern=$3
+    shift 3
+    code=0
+    "$render" "$@" --size 64x48 >"$work/refused.log" 2>&1 || code=$?
+    echo "osgrt-render $*: exit status $code"
+    sed 's/^/  /' "$work/refused.log"
+    crash_free $code
+    [ $code -eq "$code_expected" ] || fail "exit status $code, not $code_expected"
+    one_message "$class" "$work/refused.log" "$pattern"
+}
+
 # needs LOG PATTERN: LOG holds a line matching the extended regular expression PATTERN.
 needs() {
     grep -Eq -- "$2" "$1" || fail "no line matches /$2/"
@@ -97,16 +135,19 @@ reflects_like_reference() {
 
 case $case_name in
 missing-model)
-    (cd "$work" && sh "$expect" 3 "raytrace: cannot find the model file 'nope\.osgt'" \
-        "$render" nope.osgt.raytrace -o x.exr --size $size) || status=1
-    viewer_refuses "raytrace: cannot find the model file 'nope\.osgt'" nope.osgt.raytrace
+    (cd "$work" && refused 3 missing-model "nope\.osgt: load: cannot find the model file$" \
+        nope.osgt.raytrace -o x.exr)
+    viewer_refuses "^osgdb_raytrace: nope\.osgt: load: cannot find the model file" nope.osgt.raytrace
+    ;;
+no-model-name)
+    (cd "$work" && refused 3 no-model-name "\.raytrace: load: no model file name before \.raytrace" \
+        .raytrace -o x.exr)
     ;;
 not-a-scene)
     file=$data/not-a-scene.osgt
-    pattern="raytrace: the model file '.*/not-a-scene\.osgt' loads nothing"
-    sh "$expect" 4 "$pattern" "$render" "$file.raytrace" -o "$work/x.exr" --size $size ||
-        status=1
-    viewer_refuses "$pattern" "$file.raytrace"
+    pattern=".*/not-a-scene\.osgt: load: the model file loads nothing"
+    refused 4 not-a-scene "$pattern" "$file.raytrace" -o "$work/x.exr"
+    viewer_refuses "^osgdb_raytrace: $pattern" "$file.raytrace"
     ;;
 empty-scene)
     file=$data/empty-group.osgt
@@ -115,14 +156,33 @@ empty-scene)
     OSG_NOTIFY_LEVEL=NOTICE sh "$expect" 4 \
         "cannot render '.*/empty-group\.osgt\.raytrace': it loads as an empty scene" "$render" "$file.raytrace" -o "$work/x.exr" --size $size >"$work/log" 2>&1 || status=1
     cat "$work/log"
-    needs "$work/log" "osgRaytrace: the scene has no triangles to raytrace \(collected 0 drawables"
-    needs "$work/log" "raytrace: no reflective object in '.*/empty-group\.osgt' .*returning the model unchanged"
+    one_message empty-scene "$work/log" ".*/empty-group\.osgt: collect: no triangles to raytrace \(collected 0 drawables.*\); returning the model unchanged"
+    ;;
+no-reflective)
+    file=$scenes/lit-quad.osgt
+    "$render" "$file" -o "$work/plain.exr" --size $size --strict >/dev/null 2>&1 ||
+        fail "the plain model does not render"
+    render_logged NOTICE "$work/log" "$file.raytrace" -o "$work/raytrace.exr"
+    one_message no-reflective "$work/log" ".*/lit-quad\.osgt: collect: no reflective object .*; returning the model unchanged"
+    "$compare" "$work/raytrace.exr" "$work/plain.exr" --max-abs 0 >/dev/null ||
+        fail "the image is not the plain model's"
+    ;;
+bad-coefficient)
+    # The mirror's 0.85 made 7: rejected, so the mirror inherits the root's 0 and the chrome
+    # sphere (0.7) is the one reflective object left.
+    sed '0,/Value 0.85 /s//Value 7 /' "$scenes/default.osgt" >"$work/bad-coefficient.osgt"
+    grep -q "Value 7 " "$work/bad-coefficient.osgt" || fail "the fixture lost its 7"
+    render_logged NOTICE "$work/log" "$work/bad-coefficient.osgt.raytrace" -o "$work/x.exr"
+    one_message bad-coefficient "$work/log" ".*/bad-coefficient\.osgt: collect: rejecting ReflectionCoefficient on Geode \"[^\"]*\": .*; the node inherits its parent's coefficient"
+    "$stats" "$work/x.exr" --finite >/dev/null || fail "the image is not finite"
     ;;
 bad-geometry)
     file=$data/nan-and-degenerate.osgt
+    render_logged NOTICE "$work/log" "$file.raytrace" -O "reflect=mirror:0.8" \
+        -o "$work/raytrace.exr"
+    one_message bad-geometry "$work/log" ".*/nan-and-degenerate\.osgt: collect: dropped 2 non-finite, 2 degenerate and 0 out-of-range triangles"
     render_logged INFO "$work/log" "$file.raytrace" -O "reflect=mirror:0.8" \
         -o "$work/raytrace.exr"
-    needs "$work/log" "raytrace: '.*/nan-and-degenerate\.osgt': dropped 2 non-finite, 2 degenerate and 0 out-of-range triangles"
     needs "$work/log" "osgRaytrace: collected 2 drawables \(1 reflective\), 4 triangles"
     "$stats" "$work/raytrace.exr" --finite --background $background --foreground-at-least 0.05 ||
         fail "the image is not finite or shows no mirror"
@@ -130,6 +190,9 @@ bad-geometry)
     ;;
 no-normals)
     file=$data/no-normals.osgt
+    render_logged NOTICE "$work/log" "$file.raytrace" -O "reflect=mirror:0.8" \
+        -o "$work/raytrace.exr"
+    one_message no-normals "$work/log" ".*/no-normals\.osgt: collect: 1 drawable\(s\) without normals: normals generated from the triangles"
     render_logged INFO "$work/log" "$file.raytrace" -O "reflect=mirror:0.8" \
         -o "$work/raytrace.exr"
     needs "$work/log" "osgRaytrace: collected 2 drawables \(1 reflective\), 4 triangles.*with generated normals: 1"
@@ -137,28 +200,52 @@ no-normals)
         fail "the image is not finite or shows no mirror"
     reflects_like_reference "$file"
     ;;
+unconvertible-image)
+    # The first texture image's GL_UNSIGNED_BYTE (5121) made GL_BYTE (5120): same size, which GL
+    # draws in pass 1 but the packer does not convert.
+    sed '0,/DataType 5121 /s//DataType 5120 /' "$scenes/curved-mirror-textures.osgt" \
+        >"$work/byte-texture.osgt"
+    render_logged NOTICE "$work/log" "$work/byte-texture.osgt.raytrace" -o "$work/x.exr"
+    one_message unconvertible-image "$work/log" ".*/byte-texture\.osgt: pack: .* is packed untextured, as is every other drawable using its texture: .* has data type 0x1400, not GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_FLOAT"
+    "$stats" "$work/x.exr" --finite >/dev/null || fail "the image is not finite"
+    ;;
+broken-shader)
+    scene=$scenes/default.osgt
+    mkdir "$work/shaders"
+    cp "$OSGRT_SOURCE_DIR"/shaders/*.glsl "$work/shaders/"
+    echo "this is not GLSL;" >>"$work/shaders/raytrace.frag.glsl"
+    "$render" "$scene" -o "$work/plain.exr" --size $size --strict >/dev/null 2>&1 ||
+        fail "the plain model does not render"
+    OSGRT_SHADER_DIR=$work/shaders
+    export OSGRT_SHADER_DIR
+    render_logged NOTICE "$work/log" "$scene.raytrace" -o "$work/raytrace.exr"
+    unset OSGRT_SHADER_DIR
+    one_message broken-shader "$work/log" ".*/default\.osgt: context: the reflection shaders do not build here: raytrace\.frag\.glsl does not compile: .*; reflections off, the model shows unchanged"
+    "$compare" "$work/raytrace.exr" "$work/plain.exr" --max-abs 0 >/dev/null ||
+        fail "the image is not the plain model's"
+    ;;
 bad-options)
     scene=$scenes/default.osgt
+    file=".*/default\.osgt: options: "
     check() { # PATTERN OPTIONS: osgrt-render exits 4 (scene unreadable)
-        sh "$expect" 4 "$1" "$render" "$scene.raytrace" -O "$2" -o "$work/x.exr" --size 64x48 ||
-            status=1
+        refused 4 "bad-options $2" "$file$1" "$scene.raytrace" -O "$2" -o "$work/x.exr"
     }
     check "raytrace option 'depth=-1': depth must be an integer in 0\.\.8" "depth=-1"
     check "raytrace option 'depth=': depth must be an integer in 0\.\.8" "depth="
     check "raytrace option 'depth=1e1': depth must be an integer in 0\.\.8" "depth=1e1"
-    check "reflect=\*:2: expected NAME_GLOB:COEF with COEF in \[0,1\] \(COEF 2 is outside \[0,1\]\)" \
+    check "raytrace option: reflect=\*:2: expected NAME_GLOB:COEF with COEF in \[0,1\] \(COEF 2 is outside \[0,1\]\)" \
         "reflect=*:2"
-    check "reflect=\*:-0\.1: expected NAME_GLOB:COEF .*\(COEF -0\.1 is outside \[0,1\]\)" \
+    check "raytrace option: reflect=\*:-0\.1: expected NAME_GLOB:COEF .*\(COEF -0\.1 is outside \[0,1\]\)" \
         "reflect=*:-0.1"
-    check "reflect=\*:nan: expected NAME_GLOB:COEF .*\(COEF nan is outside \[0,1\]\)" "reflect=*:nan"
-    check "reflect=\*:: expected NAME_GLOB:COEF .*\(empty COEF\)" "reflect=*:"
-    check "reflect=:0\.5: expected NAME_GLOB:COEF .*\(empty NAME_GLOB\)" "reflect=:0.5"
-    check "reflect=: expected NAME_GLOB:COEF .*\(no ':' before COEF\)" "reflect="
+    check "raytrace option: reflect=\*:nan: expected NAME_GLOB:COEF .*\(COEF nan is outside \[0,1\]\)" "reflect=*:nan"
+    check "raytrace option: reflect=\*:: expected NAME_GLOB:COEF .*\(empty COEF\)" "reflect=*:"
+    check "raytrace option: reflect=:0\.5: expected NAME_GLOB:COEF .*\(empty NAME_GLOB\)" "reflect=:0.5"
+    check "raytrace option: reflect=: expected NAME_GLOB:COEF .*\(no ':' before COEF\)" "reflect="
     check "raytrace option 'mode=': mode must be one of fixed-reflective\|" "mode="
     check "unknown raytrace option 'stats=1' \(accepted: " "stats=1"
     check "unknown raytrace option '=' \(accepted: " "="
     # The message also reaches osgviewer's user, before any window opens.
-    viewer_refuses "raytrace option: reflect=\*:2: expected NAME_GLOB:COEF" \
+    viewer_refuses "^osgdb_raytrace: $file.*reflect=\*:2: expected NAME_GLOB:COEF" \
         "$scenes/default.osgt.reflect=*:2.raytrace"
     # An empty option string (and stray separators) is no option.
     "$render" "$scene.raytrace" -o "$work/none.exr" --size $size --strict >/dev/null 2>&1 ||

@@ -25,6 +25,6 @@ check "raytrace option 'method=moller': method must be one of barycentric\|" \
     "$scene.method=moller.raytrace"
 check "unknown raytrace option 'bogus=1'" "$scene.depth=2,bogus=1.raytrace"
 # A missing model is named (osgrt-render exits 3: not found).
-sh "$expect" 3 "raytrace: cannot find the model file '.*no-such-model\.osgt'" "$render" \
+sh "$expect" 3 "osgdb_raytrace: .*no-such-model\.osgt: load: cannot find the model file" "$render" \
     "$(dirname "$scene")/no-such-model.osgt.depth=2.raytrace" -o "$work/x.exr" || status=1
 exit $status

@@ -10,6 +10,6 @@ trap 'rm -rf "$work"' EXIT
 OSG_NOTIFY_LEVEL=NOTICE "$render" "$scene.raytrace" -o "$work/raytrace.exr" --size 160x120 \
     --strict >"$work/log" 2>&1 || { cat "$work/log"; exit 1; }
 cat "$work/log"
-grep -q "raytrace: no reflective object in '.*lit-quad.osgt'.*returning the model unchanged" \
+grep -q "osgdb_raytrace: .*lit-quad.osgt: collect: no reflective object.*returning the model unchanged" \
     "$work/log" || { echo "FAIL: no notice"; exit 1; }
 "$difference" "$work/raytrace.exr" "$work/plain.exr" 0
