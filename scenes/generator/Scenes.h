@@ -13,5 +13,6 @@ osg::ref_ptr<osg::Node> makeFacingMirrorsScene();
 osg::ref_ptr<osg::Node> makeCurvedMirrorTexturesScene();
 osg::ref_ptr<osg::Node> makeSixteenTexturesScene();
 osg::ref_ptr<osg::Node> makeSeveralLightsScene();
+osg::ref_ptr<osg::Node> makeAnimatedMirrorScene();
 
 } // namespace osgrt::scenes

@@ -25,6 +25,7 @@ int main(int argc, char** argv)
         {"curved-mirror-textures", osgrt::scenes::makeCurvedMirrorTexturesScene},
         {"sixteen-textures", osgrt::scenes::makeSixteenTexturesScene},
         {"several-lights", osgrt::scenes::makeSeveralLightsScene},
+        {"animated-mirror", osgrt::scenes::makeAnimatedMirrorScene},
     };
 
     osg::ref_ptr<osgDB::Options> options = new osgDB::Options("WriteImageHint=IncludeData");
