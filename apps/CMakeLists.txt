@@ -1,3 +1,4 @@
 add_subdirectory(cli)
 add_subdirectory(osgrt-render)
 add_subdirectory(osgrt-bench)
+add_subdirectory(osgrt-soak)
