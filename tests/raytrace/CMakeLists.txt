@@ -34,6 +34,18 @@ osgrt_add_test(NAME raytrace_texture_buffer_limit_shows_model_without_reflection
           $<TARGET_FILE:max_texture_buffer_size_shim> "${scenes}/default.osgt"
   NEEDS_FORK LABELS raytrace)
 
+# The same probe in osgViewer's threaded models, reflections on and (shim preloaded) off.
+add_executable(threaded_viewers_probe_the_context threaded_viewers_probe_the_context.cpp)
+target_link_libraries(threaded_viewers_probe_the_context PRIVATE osgRaytrace::headless)
+osgrt_add_test(NAME raytrace_threaded_viewers_probe_the_context
+  COMMAND threaded_viewers_probe_the_context "${scenes}/default.osgt"
+  NEEDS_FORK LABELS raytrace)
+osgrt_add_test(NAME raytrace_threaded_viewers_probe_the_context_over_the_limit
+  COMMAND threaded_viewers_probe_the_context "${scenes}/default.osgt" --expect-off
+  ENVIRONMENT "LD_PRELOAD=$<TARGET_FILE:max_texture_buffer_size_shim>"
+              "OSGRT_FAKE_MAX_TEXTURE_BUFFER_SIZE=4096"
+  NEEDS_FORK LABELS raytrace)
+
 add_executable(runtime_keys_switch_settings runtime_keys_switch_settings.cpp)
 target_link_libraries(runtime_keys_switch_settings PRIVATE osgRaytrace::osg)
 osgrt_add_test(NAME raytrace_runtime_keys_switch_settings
