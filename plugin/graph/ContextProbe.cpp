@@ -3,6 +3,7 @@
 #include "pack/MaxTextureBufferSizeQuery.h"
 
 #include <OpenThreads/ScopedLock>
+#include <osg/GLExtensions>
 #include <osg/GraphicsContext>
 #include <osg/Shader>
 
@@ -10,6 +11,28 @@ namespace osgrt
 {
 namespace
 {
+
+constexpr GLenum currentAvailableVideoMemoryNVX = 0x9049; // GL_NVX_gpu_memory_info
+constexpr GLenum vboFreeMemoryATI = 0x87FB;               // GL_ATI_meminfo, 4 values
+
+/// Fills the video-memory findings of the current context (contextID) where it reports them.
+void queryFreeVideoMemory(unsigned int contextID, ContextFindings& findings)
+{
+    void(GL_APIENTRY * getIntegerv)(GLenum, GLint*) = nullptr;
+    if (!osg::setGLExtensionFuncPtr(getIntegerv, "glGetIntegerv")) return;
+    GLint values[4] = {0, 0, 0, 0};
+    if (osg::isGLExtensionSupported(contextID, "GL_NVX_gpu_memory_info"))
+    {
+        getIntegerv(currentAvailableVideoMemoryNVX, values);
+        findings.videoMemoryExtension = "GL_NVX_gpu_memory_info";
+    }
+    else if (osg::isGLExtensionSupported(contextID, "GL_ATI_meminfo"))
+    {
+        getIntegerv(vboFreeMemoryATI, values);
+        findings.videoMemoryExtension = "GL_ATI_meminfo";
+    }
+    findings.freeVideoMemoryKiB = values[0];
+}
 
 std::string firstLine(const std::string& text)
 {
@@ -42,6 +65,7 @@ ContextFindings probeCurrentContext(osg::State& state, osg::Program& program)
 {
     ContextFindings findings;
     findings.maxTextureBufferTexels = queryCurrentMaxTextureBufferSize();
+    queryFreeVideoMemory(state.getContextID(), findings);
     program.compileGLObjects(state);
     osg::Program::PerContextProgram* linked = program.getPCP(state);
     findings.programLinked = linked && linked->isLinked();

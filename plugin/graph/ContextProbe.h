@@ -19,6 +19,11 @@ struct ContextFindings
 {
     /// 0 where the context has no buffer textures.
     GLint maxTextureBufferTexels = 0;
+    /// Free video memory for buffer objects as the driver reports it (KiB), where an extension
+    /// reports it: GL_NVX_gpu_memory_info's currently available memory, or GL_ATI_meminfo's
+    /// free VBO memory. 0 and empty elsewhere.
+    GLint freeVideoMemoryKiB = 0;
+    std::string videoMemoryExtension;
     bool programLinked = false;
     /// When it does not link: the failing shader's name and the first line of its log (or of the
     /// program's link log).

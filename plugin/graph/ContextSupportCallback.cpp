@@ -51,6 +51,15 @@ ContextSupportCallback::unsupportedReason(const ContextFindings& findings,
     std::string tooLarge;
     if (!checkTextureBufferLimit(buffers, findings.maxTextureBufferTexels, tooLarge))
         return "the packed scene does not fit this context: " + tooLarge;
+    std::size_t bytes = 0;
+    for (const TextureBufferRequirement& buffer : buffers)
+        bytes += buffer.texels * buffer.bytesPerTexel;
+    const std::size_t kib = (bytes + 1023) / 1024;
+    if (!findings.videoMemoryExtension.empty() && findings.freeVideoMemoryKiB >= 0 &&
+        kib > std::size_t(findings.freeVideoMemoryKiB))
+        return "the packed scene's " + std::to_string(kib) + " KiB of buffer textures exceed the " +
+               std::to_string(findings.freeVideoMemoryKiB) + " KiB of free video memory " +
+               findings.videoMemoryExtension + " reports";
     return std::string();
 }
 

@@ -25,7 +25,8 @@ namespace osgrt
 /// Cull callback on pass 2 that gives it its program and the packed scene's buffer textures only
 /// in a context that can run it: buffer textures (GL 3.1 or GL_ARB_texture_buffer_object), GLSL
 /// 3.30 (floatBitsToInt, `#version 330 compatibility`), every packed buffer within the context's
-/// GL_MAX_TEXTURE_BUFFER_SIZE, and a program that compiles and links there (ContextProbe.h).
+/// GL_MAX_TEXTURE_BUFFER_SIZE, the packed bytes within the free video memory the driver reports
+/// where an extension reports it, and a program that compiles and links there (ContextProbe.h).
 /// Elsewhere pass 2 is switched off (node mask 0) with one OSG_WARN
 /// "osgdb_raytrace: <file>: context: <why>", and the model shows unchanged.
 ///

@@ -4,6 +4,8 @@
 # the limit with its texels and the limit, and the plain model: the image equals the render
 # without .raytrace, with no GL error. The boundary is exact: at a limit equal to the largest
 # buffer the reflections show, one texel less switches them off and names only that buffer.
+# Likewise where GL_NVX_gpu_memory_info or GL_ATI_meminfo reports less free video memory than
+# the packed scene needs (the shim adds the extension).
 # usage: texture_buffer_limit_shows_model_without_reflections.sh OSGRT_RENDER
 #        IMAGE_DIFFERENCE_CHECK SHIM SCENE
 set -u
@@ -59,5 +61,32 @@ limited $((largest - 1)) "$work/below-limit.exr"
 [ "$(grep -Eo "needs [0-9]+ texels" "$work/log" | sort -u)" = "needs $largest texels" ] ||
     fail "one texel below the largest buffer, the warning does not name just that buffer"
 "$difference" "$work/plain.exr" "$work/below-limit.exr" 0 || fail "the image is not the plain model"
+
+# Where the driver reports free video memory (the shim adds the extension and its answer), a
+# packed scene larger than it is refused the same way; one that fits shows its reflections.
+unset OSGRT_FAKE_MAX_TEXTURE_BUFFER_SIZE
+for extension in GL_NVX_gpu_memory_info GL_ATI_meminfo; do
+    for kib in 100 1000000; do
+        OSGRT_FAKE_EXTENSION=$extension OSGRT_FAKE_FREE_VIDEO_MEMORY_KIB=$kib LD_PRELOAD=$shim \
+            "$render" "$scene.raytrace" -o "$work/memory.exr" --size 160x120 --strict \
+            >"$work/log" 2>&1 || fail "osgrt-render failed with $extension at $kib KiB"
+        echo "$extension reporting $kib KiB free:"
+        sed 's/^/  /' "$work/log"
+        grep -q "GL errors detected: 0" "$work/log" || fail "GL errors with $extension"
+        pattern="^osgdb_raytrace: .*$name: context: the packed scene's [0-9]+ KiB of buffer textures exceed the $kib KiB of free video memory $extension reports; reflections off"
+        if [ "$kib" -eq 100 ]; then
+            [ "$(grep -c "^osgdb_raytrace: " "$work/log")" -eq 1 ] ||
+                fail "not exactly one osgdb_raytrace message with $extension"
+            grep -Eq "$pattern" "$work/log" || fail "no video memory warning with $extension"
+            grep "^osgdb_raytrace: " "$work/log" | sed "s/^/failure class video-memory-$extension: /"
+            "$difference" "$work/plain.exr" "$work/memory.exr" 0 ||
+                fail "the image is not the plain model with $extension"
+        else
+            grep -q "^osgdb_raytrace: " "$work/log" && fail "a warning although the scene fits"
+            "$difference" "$work/plain.exr" "$work/memory.exr" 0 >/dev/null &&
+                fail "no reflections although the scene fits the video memory"
+        fi
+    done
+done
 [ $status -eq 0 ] && echo PASS
 exit $status
