@@ -5,6 +5,7 @@
 #include <osg/Drawable>
 #include <osg/Material>
 #include <osg/Matrixd>
+#include <osg/Node>
 #include <osg/TexEnv>
 #include <osg/TexGen>
 #include <osg/Texture>
@@ -47,6 +48,15 @@ struct CollectedDrawable
     osg::ref_ptr<const osg::Drawable> drawable;
     /// Local-to-world matrix of the drawable's NodePath (row-vector convention: world = local * M).
     osg::Matrixd worldMatrix;
+    /// The NodePath it was collected on, from the collected root to the drawable: with
+    /// osg::computeLocalToWorld() it gives the world matrix of a later frame. Raw pointers into
+    /// the user's graph, valid while that graph keeps its nodes.
+    osg::NodePath nodePath;
+    /// True when a transform on the path may change after collection: it has an update
+    /// callback (an osg::AnimationPathCallback, say), a node above it has one (which may change
+    /// it), or its data variance is DYNAMIC. The positions stay those of the collection time;
+    /// a stage that follows motion re-reads the matrix from nodePath each frame.
+    bool movable = false;
 
     /// World positions, three per triangle, wound counter-clockwise about the side the source's
     /// front face (and its normals) point to, also under mirroring transforms.

@@ -31,11 +31,15 @@ SceneCollector::SceneCollector(const CollectOptions& options)
       _state(options.baseStateSet.get())
 {
     _matrices.push_back(osg::Matrixd::identity());
+    _matricesMovable.push_back(false);
+    _updateCallbackAbove.push_back(false);
     _coefficients.push_back(0.0f);
 }
 
 void SceneCollector::enter(osg::Node& node)
 {
+    _updateCallbackAbove.push_back(_updateCallbackAbove.back() ||
+                                   node.getUpdateCallback() != nullptr);
     _state.push(node.getStateSet());
     const std::optional<float> own = _marking.ownCoefficient(node, _scene.stats, _scene.warnings);
     _coefficients.push_back(own ? *own : _coefficients.back());
@@ -43,6 +47,7 @@ void SceneCollector::enter(osg::Node& node)
 
 void SceneCollector::leave()
 {
+    _updateCallbackAbove.pop_back();
     _state.pop();
     _coefficients.pop_back();
 }
@@ -60,7 +65,11 @@ void SceneCollector::apply(osg::Transform& transform)
     transform.computeLocalToWorldMatrix(matrix, this);
     _matrices.push_back(matrix);
     enter(transform);
+    // _updateCallbackAbove now includes the transform's own callback.
+    _matricesMovable.push_back(_matricesMovable.back() || _updateCallbackAbove.back() ||
+                               transform.getDataVariance() == osg::Object::DYNAMIC);
     traverse(transform);
+    _matricesMovable.pop_back();
     leave();
     _matrices.pop_back();
 }
@@ -139,6 +148,8 @@ void SceneCollector::collectDrawable(osg::Drawable& drawable)
     collected.name = drawable.getName();
     collected.drawable = &drawable;
     collected.worldMatrix = _matrices.back();
+    collected.nodePath = getNodePath();
+    collected.movable = _matricesMovable.back();
     collected.reflectionCoefficient = _coefficients.back();
     readEffectiveState(_state, collected);
 

@@ -39,6 +39,7 @@ struct CollectOptions
 ///   computeLocalToWorldMatrix() to the parent's, the step osg::computeLocalToWorld() takes, so
 ///   MatrixTransform, PositionAttitudeTransform and ABSOLUTE_RF transforms (which replace the
 ///   inherited matrix) are all exact; AutoTransform gives the matrix it last computed in a cull;
+///   with it, whether the matrix may change later (CollectedDrawable::movable);
 /// - the effective state (StateAccumulator.h, osg::State's OVERRIDE/PROTECTED rule), starting
 ///   from CollectOptions::baseStateSet;
 /// - the reflection coefficient (ReflectionMarking.h): own value or the parent's.
@@ -84,6 +85,10 @@ private:
     ReflectionMarking _marking;
     StateAccumulator _state;
     std::vector<osg::Matrixd> _matrices;
+    /// Per matrix: whether it may change after collection (CollectedDrawable::movable).
+    std::vector<bool> _matricesMovable;
+    /// Per node on the path: it or a node above it has an update callback.
+    std::vector<bool> _updateCallbackAbove;
     std::vector<float> _coefficients;
     CollectedScene _scene;
 };

@@ -11,7 +11,8 @@ set(collect_tests
   reflect_rule_parsing_and_globs
   lights_in_world_and_viewer_headlight
   empty_and_untriangulated_scenes
-  sample_models_give_plausible_counts)
+  sample_models_give_plausible_counts
+  moving_transforms_marked_movable)
 
 foreach(test IN LISTS collect_tests)
   add_executable(collect_${test} ${test}.cpp)
