@@ -10,6 +10,7 @@
 #include "messages/LoaderMessage.h"
 #include "options/FileNameParameters.h"
 #include "options/RaytraceOptions.h"
+#include "pack/SceneLayout.h"
 #include "pack/ScenePacker.h"
 
 #include <osg/Notify>
@@ -18,6 +19,7 @@
 #include <osgDB/ReadFile>
 #include <osgDB/Registry>
 
+#include <chrono>
 #include <climits>
 
 namespace
@@ -38,6 +40,9 @@ public:
                        "objects or on all (default fixed-reflective)");
         supportsOption("method=<barycentric|geometric|moller-trumbore|watertight|baldwin-weber>",
                        "Ray/triangle test (default watertight)");
+        supportsOption("accel=<bvh|spheres>",
+                       "Closest-hit search: the two-level BVH, or every drawable whose "
+                       "bounding sphere the ray reaches (default bvh)");
         supportsOption("reflect=<NAME_GLOB:COEF>", "Make nodes and drawables whose name matches "
                                                    "the glob reflective with COEF in [0,1] "
                                                    "(repeatable)");
@@ -74,7 +79,10 @@ public:
         if (!osgrt::applyRaytraceOptions(parameters + " " + optionString, settings, error))
             return failure(modelFile, LoaderStage::Options, error);
 
+        const auto loadStart = std::chrono::steady_clock::now();
         osg::ref_ptr<osg::Node> model = osgDB::readRefNodeFile(modelFile, options);
+        const std::chrono::duration<double, std::milli> loadTime =
+            std::chrono::steady_clock::now() - loadStart;
         if (!model)
         {
             if (osgDB::findDataFile(modelFile, options).empty())
@@ -112,7 +120,22 @@ public:
             return unchanged(model, modelFile, LoaderStage::Pack, error);
         for (const std::string& warning : packed.warnings)
             warn(modelFile, LoaderStage::Pack, warning);
-        if (settings.stats) OSG_NOTICE << packed.stats.report() << std::endl;
+        if (settings.stats)
+        {
+            OSG_NOTICE << "raytrace: '" << modelFile << "' loaded in " << loadTime.count()
+                       << " ms, BVH built in " << packed.stats.bvhBuildMilliseconds << " ms"
+                       << std::endl
+                       << packed.stats.report() << std::endl;
+        }
+        if (settings.accel == osgrt::AccelerationStructure::Bvh && !packed.bvhFitsStack())
+        {
+            warn(modelFile, LoaderStage::Pack,
+                 "the BVH is " + std::to_string(packed.bvhTraversalDepth) +
+                     " levels deep (top level plus deepest geometry), more than the shader's "
+                     "traversal stack of " +
+                     std::to_string(osgrt::layout::bvhStackSize) + "; using accel=spheres");
+            settings.accel = osgrt::AccelerationStructure::Spheres;
+        }
 
         osg::ref_ptr<osg::Program> program = osgrt::createRaytraceProgram(error);
         if (!program) return unchanged(model, modelFile, LoaderStage::Graph, error);

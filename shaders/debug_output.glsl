@@ -44,7 +44,7 @@ vec4 debugOutputValue(vec3 origin, vec3 direction)
     if (osgrt_debugOutput != OSGRT_DEBUG_FIRST_HIT) return vec4(direction, rays);
     RayHit hit;
     if (!closestHit(origin, direction, hit)) return vec4(-1.0, -1.0, -1.0, rays);
-    int drawable = fetchTriangle(hit.triangle).drawableIndex;
-    int triangle = hit.triangle - fetchDrawable(drawable).firstTriangle;
-    return vec4(float(drawable), float(triangle), hit.t, rays);
+    // The drawable is the instance hit; the BVH reordered its geometry's triangles, the source
+    // index restores stage 1's numbering (instances of one geometry number them alike).
+    return vec4(float(hit.drawable), float(fetchTriangleSource(hit.triangle)), hit.t, rays);
 }

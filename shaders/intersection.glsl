@@ -18,6 +18,10 @@
 //   (which OSG does not do by default), and a mirror must show what the rasterizer shows
 //   (docs/shading-model.md §7); the caller tells the faces apart with the geometric normal.
 //   Only rays parallel to the triangle's plane (and degenerate triangles) are rejected.
+// - Any direction length: t is the parameter of origin + t * direction, not a distance. Inside
+//   an instance the tracer passes the world ray taken into the stored frame, whose direction is
+//   not unit (scene_layout.glsl, osgrt_instances), so every test solves for the parameter and
+//   none normalises the direction.
 // - Outputs: t and st = (s, t), the barycentric weights of b and c; the point is
 //   (1 - s - t) a + s b + t c. The outputs are unspecified when the test returns false.
 // - Edges and vertices are inclusive (weights >= 0, s + t <= 1), so a ray through an edge

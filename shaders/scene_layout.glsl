@@ -8,7 +8,7 @@
 // same numbers for the C++ writer, and a layout change touches both files)
 // ============================================================================================
 //
-// Six buffer textures. A "slot" is one texel: 16 bytes (vec4 of float32) in the RGBA32F
+// Eight buffer textures. A "slot" is one texel: 16 bytes (vec4 of float32) in the RGBA32F
 // buffers, 4 bytes in the RGBA8 one. "int" fields are 32-bit integers stored bit for bit in a
 // float (C++ memcpy, GLSL intBitsToFloat) and read with floatBitsToInt; small ints are
 // denormal floats and -1 is a NaN pattern, which texelFetch returns unchanged because a buffer
@@ -21,6 +21,8 @@
 //   osgrt_vertexTexCoords    RGBA32F  2 texcoords per slot, textured drawables only
 //   osgrt_vertexColors       RGBA32F  1 colour per slot, drawables with vertex colours only
 //   osgrt_textureTexels      RGBA8    all texels of all scene textures, row after row
+//   osgrt_bvhNodes           RGBA32F  2 slots per node: the bottom-level BVH of every geometry
+//   osgrt_instances          RGBA32F  instance records (one per drawable) | top-level nodes
 //
 // An empty block is uploaded as one zero slot so that every buffer texture has storage; the
 // counts below say what is valid. Each buffer must fit GL_MAX_TEXTURE_BUFFER_SIZE texels
@@ -34,8 +36,19 @@
 // matrix the CPU composes in double (PackedScene::origin holds the exact double value); the
 // vec3 uniform is the float rounding of it, exact only for moderate offsets.
 //
-// Triangles are unindexed and grouped by drawable: the triangles of drawable d are
-// firstTriangle .. firstTriangle + triangleCount - 1, in the order stage 1 collected them.
+// GEOMETRIES AND INSTANCES. Triangles are unindexed and grouped by geometry: one stored triangle
+// range per distinct geometry, which every drawable instancing it names (firstTriangle ..
+// firstTriangle + triangleCount - 1, and the texcoord/colour offsets, are the geometry's). Two
+// drawables share a geometry when they come from the same osg::Geometry with the same stored
+// data under different transforms (plugin/pack/GeometryInstancing.h). Within its range a
+// geometry's triangles are in the order of its BVH's leaves, not the collected order, and they
+// are in the geometry's STORED FRAME:
+//   - a geometry only one drawable uses: the rebased world frame above (its instance matrix is
+//     the identity), i.e. exactly the flattened world triangles;
+//   - a shared geometry: its own object coordinates minus the centre of its object-space box
+//     (so the floats stay small wherever it is placed); the instance record's matrices map that
+//     frame to rebased world coordinates and back (composed in double on the CPU, then float).
+// Normals are in the stored frame too; a world normal is the instance's normal matrix times it.
 //
 // --- osgrt_sceneRecords ---------------------------------------------------------------------
 // Record r of a kind starts at slot <kind>RecordsStart + r * <KIND>_SLOTS (lights start at 0).
@@ -84,29 +97,34 @@
 //
 // --- osgrt_trianglePositions ----------------------------------------------------------------
 //   Two layouts, chosen when the scene is packed (the intersection method decides) and told to
-//   the shader by the uniform osgrt_triangleLayout:
+//   the shader by the uniform osgrt_triangleLayout. Both hold each triangle in its geometry's
+//   stored frame (osgrt_instances below), in its BVH's leaf order:
 //
 //   OSGRT_TRIANGLE_LAYOUT_VERTICES (0), read by the barycentric, geometric, Moller-Trumbore and
 //   watertight tests:                                               [OSGRT_SLOTS_PER_TRIANGLE]
-//   slot 3*t + v: rebased position of vertex v (0, 1, 2) of triangle t, counter-clockwise about
-//   the front face; w of vertex 0 = int index of the triangle's drawable, w of vertices 1 and 2
-//   = 0. 48 bytes per triangle.
+//   slot 3*t + v: position of vertex v (0, 1, 2) of triangle t in its geometry's stored frame,
+//   counter-clockwise about the front face; w of vertex 0 = int index of the first drawable
+//   using the triangle's geometry, w of vertex 1 = int index of the triangle among that
+//   drawable's collected triangles (its source before the BVH reordered it), w of vertex 2 = 0.
+//   48 bytes per triangle.
 //
 //   OSGRT_TRIANGLE_LAYOUT_BALDWIN_WEBER (1), read by intersectBaldwinWeber:
 //                                                     [OSGRT_BALDWIN_WEBER_SLOTS_PER_TRIANGLE]
-//   slot 4*t + r (r = 0, 1, 2): row r of triangle t's transform M from rebased world space to
-//   triangle space, M p = (row_r.xyz . p + row_r.w)_r: vertex 0 maps to (0, 0, 0), vertex 1 to
-//   (1, 0, 0), vertex 2 to (0, 1, 0) and n = (v1 - v0) x (v2 - v0) to (0, 0, 1). Computed in
-//   double from the rebased double vertices, rounded to float once
-//   (plugin/pack/BaldwinWeberTransform.h). row_2.xyz = n / |n|^2: normalised, it is the
-//   geometric normal, oriented like the vertex layout's cross product. All zero for a
-//   degenerate triangle (never hit).
-//   slot 4*t + 3: int index of the triangle's drawable, 0, 0, 0.
+//   slot 4*t + r (r = 0, 1, 2): row r of triangle t's transform M from its geometry's stored
+//   frame to triangle space, M p = (row_r.xyz . p + row_r.w)_r: vertex 0 maps to (0, 0, 0),
+//   vertex 1 to (1, 0, 0), vertex 2 to (0, 1, 0) and n = (v1 - v0) x (v2 - v0) to (0, 0, 1).
+//   Computed in double from the stored float vertices (the ones the BVH boxes enclose), rounded
+//   to float once (plugin/pack/BaldwinWeberTransform.h). row_2.xyz = n / |n|^2: normalised, it
+//   is the stored-frame geometric normal, oriented like the vertex layout's cross product. All
+//   zero for a degenerate triangle (never hit).
+//   slot 4*t + 3: int index of the first drawable using the triangle's geometry, int index of
+//   the triangle among that drawable's collected triangles, 0, 0.
 //   64 bytes per triangle. The vertices themselves are not stored: nothing after the hit needs
 //   them (the normal comes from row 2, the weights from the intersection).
 //
 // --- osgrt_triangleNormals ------------------------------------------------------------------
-//   slot 3*t + v: unit world normal of vertex v of triangle t, w = 0. 48 bytes per triangle.
+//   slot 3*t + v: unit normal (stored frame) of vertex v of triangle t, w = 0. 48 bytes per
+//   triangle.
 //
 // --- osgrt_vertexTexCoords ------------------------------------------------------------------
 //   Texcoord j (a running number over the vertices of textured drawables only) is in slot j / 2,
@@ -125,9 +143,46 @@
 //   LUMINANCE_ALPHA -> (L,L,L,A), ALPHA -> (0,0,0,A), RED -> (R,0,0,1), RG -> (R,G,0,1),
 //   RGB/BGR -> (R,G,B,1). 4 bytes per texel.
 //
-// Bytes per triangle: 96 untextured, 120 textured, +48 with vertex colours (the Baldwin-Weber
-// layout adds 16 to each); plus 64 per drawable, 96 per distinct material, 112 per light,
-// 48 + 4 * width * height per texture.
+// --- osgrt_bvhNodes: the bottom level ------------------------------------------------------
+// BVH node, 2 slots (32 bytes)                                          [OSGRT_BVH_NODE_SLOTS]
+//   +0  box min.xyz, int first
+//   +1  box max.xyz, int count
+//   count = 0: an inner node; its children are nodes first and first + 1.
+//   count >= 1: a leaf over triangles first .. first + count - 1 (count <= 4).
+//   Indices are absolute: node k is at slots 2k, 2k + 1; triangle indices are the buffers' own.
+//   Every geometry's tree is one contiguous run of nodes, its root first (the instance record
+//   names it); a parent precedes its children. Boxes are in the stored frame, rounded outwards
+//   and widened by 2^-20 of their size, so they enclose their triangles' floats; a parent's box
+//   encloses its children's. Built on the CPU with the binned surface area heuristic
+//   (16 bins per axis; plugin/pack/BvhBuilder.h).
+//
+// --- osgrt_instances: instance records, then the top level ---------------------------------
+// Instance, 8 slots (128 bytes), one per drawable, same index           [OSGRT_INSTANCE_SLOTS]
+//   +0..+2  rows of the 3x4 matrix stored frame -> rebased world: world.i = dot(row_i.xyz, p)
+//           + row_i.w
+//   +3..+5  rows of its inverse, rebased world -> stored frame
+//   +6      world bounding sphere: rebased centre.xyz, radius (the `spheres` scan culls by it)
+//   +7      int root node of the geometry's BVH in osgrt_bvhNodes (-1: no triangles), int index
+//           of the geometry, 0, 0
+// Top-level node k: slots osgrt_topLevelNodesStart + 2k and + 1, the BVH node layout above over
+// the drawables' rebased world boxes; its leaves hold one drawable each: first = the drawable
+// (and instance) index, count = 1; inner nodes' children are top-level node numbers.
+// osgrt_topLevelNodeCount = 0 when no drawable has a triangle.
+// A ray enters an instance as origin' = inverse * (origin, 1), direction' = inverse * (direction,
+// 0), NOT renormalised: a point at parameter t is the same point in both frames, so t stays
+// comparable across instances and with the closest hit so far. This buffer is the only one that
+// changes when transforms move (the matrices, spheres and top-level boxes are rewritten; the
+// tree topology stays).
+//
+// Traversal keeps a stack of OSGRT_BVH_STACK_SIZE node entries; the packer measures the depth of
+// the top level plus the deepest bottom level and refuses the BVH when it exceeds that (the
+// `spheres` scan needs no stack).
+//
+// Bytes per triangle: 96 untextured, 120 textured, +48 with vertex colours (once per geometry,
+// however many drawables instance it; the Baldwin-Weber layout adds 16 to each); plus 64 per
+// drawable, 96 per distinct material, 112 per light, 48 + 4 * width * height per texture; BVH: 32
+// bytes per node (at most 2 n - 1 nodes for n triangles, about n / 2 with leaves of 4), 128 per
+// drawable plus 32 per top-level node.
 // ============================================================================================
 
 // Record sizes and field slots (must equal plugin/pack/SceneLayout.h; the test
@@ -141,6 +196,9 @@ const int OSGRT_TEXCOORDS_PER_SLOT = 2;
 const int OSGRT_BALDWIN_WEBER_SLOTS_PER_TRIANGLE = 4;
 const int OSGRT_TRIANGLE_LAYOUT_VERTICES = 0;
 const int OSGRT_TRIANGLE_LAYOUT_BALDWIN_WEBER = 1;
+const int OSGRT_BVH_NODE_SLOTS = 2;
+const int OSGRT_INSTANCE_SLOTS = 8;
+const int OSGRT_BVH_STACK_SIZE = 64;
 
 const int OSGRT_LIGHT_FLAG_EYE_RELATIVE = 1;
 const int OSGRT_DRAWABLE_FLAG_LIGHTING = 1;
@@ -173,6 +231,8 @@ uniform samplerBuffer osgrt_triangleNormals;
 uniform samplerBuffer osgrt_vertexTexCoords;
 uniform samplerBuffer osgrt_vertexColors;
 uniform samplerBuffer osgrt_textureTexels;
+uniform samplerBuffer osgrt_bvhNodes;
+uniform samplerBuffer osgrt_instances;
 
 uniform int osgrt_lightCount;
 uniform int osgrt_materialCount;
@@ -184,6 +244,8 @@ uniform int osgrt_drawableRecordsStart;
 uniform int osgrt_textureRecordsStart;
 /// What osgrt_trianglePositions holds: OSGRT_TRIANGLE_LAYOUT_VERTICES or _BALDWIN_WEBER.
 uniform int osgrt_triangleLayout;
+uniform int osgrt_topLevelNodesStart;
+uniform int osgrt_topLevelNodeCount;
 /// Float rounding of the rebasing origin (see "Coordinates are REBASED" above).
 uniform vec3 osgrt_sceneOrigin;
 
@@ -236,6 +298,26 @@ struct SceneTriangle
     vec3 position1;
     vec3 position2;
     int drawableIndex;
+};
+
+struct BvhNode
+{
+    vec3 boxMin;
+    vec3 boxMax;
+    int first;
+    /// 0: inner node (children first, first + 1); >= 1: leaf.
+    int count;
+};
+
+struct SceneInstance
+{
+    /// Rows of the 3x4 matrices stored frame -> rebased world, and back.
+    vec4 toWorld0, toWorld1, toWorld2;
+    vec4 toStored0, toStored1, toStored2;
+    vec3 sphereCentre;
+    float sphereRadius;
+    int rootNode;
+    int geometry;
 };
 
 struct SceneTexture
@@ -339,28 +421,110 @@ void fetchBaldwinWeberRows(int index, out vec4 row0, out vec4 row1, out vec4 row
     row2 = texelFetch(osgrt_trianglePositions, base + 2);
 }
 
-/// The index of the drawable a triangle belongs to, in either layout.
-int fetchTriangleDrawableIndex(int index)
+/// Which collected triangle of its geometry's representative drawable stored triangle `index`
+/// is (the BVH reorders them), in either layout.
+int fetchTriangleSource(int index)
 {
     if (osgrt_baldwinWeberLayout())
     {
         int slot = index * OSGRT_BALDWIN_WEBER_SLOTS_PER_TRIANGLE + 3;
-        return floatBitsToInt(texelFetch(osgrt_trianglePositions, slot).x);
+        return floatBitsToInt(texelFetch(osgrt_trianglePositions, slot).y);
     }
-    return floatBitsToInt(texelFetch(osgrt_trianglePositions, index * OSGRT_SLOTS_PER_TRIANGLE).w);
+    return floatBitsToInt(
+        texelFetch(osgrt_trianglePositions, index * OSGRT_SLOTS_PER_TRIANGLE + 1).w);
 }
 
-/// Unit geometric normal of a triangle, normalize((v1 - v0) x (v2 - v0)), in either layout.
-vec3 fetchTriangleGeometricNormal(int index)
+BvhNode osgrt_bvhNode(vec4 low, vec4 high)
+{
+    BvhNode node;
+    node.boxMin = low.xyz;
+    node.boxMax = high.xyz;
+    node.first = floatBitsToInt(low.w);
+    node.count = floatBitsToInt(high.w);
+    return node;
+}
+
+/// Node `index` of the bottom level (osgrt_bvhNodes).
+BvhNode fetchBottomNode(int index)
+{
+    int base = index * OSGRT_BVH_NODE_SLOTS;
+    return osgrt_bvhNode(texelFetch(osgrt_bvhNodes, base), texelFetch(osgrt_bvhNodes, base + 1));
+}
+
+/// Node `index` of the top level (in osgrt_instances after the instance records).
+BvhNode fetchTopNode(int index)
+{
+    int base = osgrt_topLevelNodesStart + index * OSGRT_BVH_NODE_SLOTS;
+    return osgrt_bvhNode(texelFetch(osgrt_instances, base), texelFetch(osgrt_instances, base + 1));
+}
+
+SceneInstance fetchInstance(int drawable)
+{
+    int base = drawable * OSGRT_INSTANCE_SLOTS;
+    SceneInstance instance;
+    instance.toWorld0 = texelFetch(osgrt_instances, base + 0);
+    instance.toWorld1 = texelFetch(osgrt_instances, base + 1);
+    instance.toWorld2 = texelFetch(osgrt_instances, base + 2);
+    instance.toStored0 = texelFetch(osgrt_instances, base + 3);
+    instance.toStored1 = texelFetch(osgrt_instances, base + 4);
+    instance.toStored2 = texelFetch(osgrt_instances, base + 5);
+    vec4 sphere = texelFetch(osgrt_instances, base + 6);
+    instance.sphereCentre = sphere.xyz;
+    instance.sphereRadius = sphere.w;
+    ivec4 links = floatBitsToInt(texelFetch(osgrt_instances, base + 7));
+    instance.rootNode = links.x;
+    instance.geometry = links.y;
+    return instance;
+}
+
+/// A point of the instance's stored frame in rebased world coordinates, and back.
+vec3 instancePointToWorld(SceneInstance instance, vec3 p)
+{
+    vec4 h = vec4(p, 1.0);
+    return vec3(dot(instance.toWorld0, h), dot(instance.toWorld1, h), dot(instance.toWorld2, h));
+}
+
+vec3 instancePointToStored(SceneInstance instance, vec3 p)
+{
+    vec4 h = vec4(p, 1.0);
+    return vec3(dot(instance.toStored0, h), dot(instance.toStored1, h), dot(instance.toStored2, h));
+}
+
+/// A direction into the stored frame (not renormalised: see "ray enters an instance" above).
+vec3 instanceVectorToStored(SceneInstance instance, vec3 v)
+{
+    return vec3(dot(instance.toStored0.xyz, v), dot(instance.toStored1.xyz, v),
+                dot(instance.toStored2.xyz, v));
+}
+
+/// A stored-frame normal in world coordinates (not normalised): the inverse transpose, i.e.
+/// the transpose of the stored rows.
+vec3 instanceNormalToWorld(SceneInstance instance, vec3 n)
+{
+    return n.x * instance.toStored0.xyz + n.y * instance.toStored1.xyz +
+           n.z * instance.toStored2.xyz;
+}
+
+/// Unit geometric normal in rebased world coordinates of stored triangle `index` as `instance`
+/// places it: normalize((v1 - v0) x (v2 - v0)) of the world vertices, in either layout.
+vec3 fetchTriangleGeometricNormal(int index, SceneInstance instance)
 {
     if (osgrt_baldwinWeberLayout())
     {
+        // Row 2 is the stored-frame normal n / |n|^2. The world vertices' cross product is
+        // det(M) M^-T n for the stored -> world matrix M; instanceNormalToWorld applies M^-T, and
+        // det(M) has the sign of det(M^-1), whose rows are the toStored rows.
         int slot = index * OSGRT_BALDWIN_WEBER_SLOTS_PER_TRIANGLE + 2;
-        return normalize(texelFetch(osgrt_trianglePositions, slot).xyz);
+        vec3 n = instanceNormalToWorld(instance, texelFetch(osgrt_trianglePositions, slot).xyz);
+        float determinant =
+            dot(instance.toStored0.xyz, cross(instance.toStored1.xyz, instance.toStored2.xyz));
+        return normalize(determinant < 0.0 ? -n : n);
     }
     SceneTriangle triangle = fetchTriangle(index);
-    return normalize(cross(triangle.position1 - triangle.position0,
-                           triangle.position2 - triangle.position0));
+    vec3 position0 = instancePointToWorld(instance, triangle.position0);
+    vec3 position1 = instancePointToWorld(instance, triangle.position1);
+    vec3 position2 = instancePointToWorld(instance, triangle.position2);
+    return normalize(cross(position1 - position0, position2 - position0));
 }
 
 /// Unit normal of vertex `vertex` (0..2) of triangle `triangle`.
@@ -372,8 +536,8 @@ vec3 fetchVertexNormal(int triangle, int vertex)
 /// Texcoord of a vertex of `triangle`, which must belong to the textured `drawable`.
 vec2 fetchTexCoord(SceneDrawable drawable, int triangle, int vertex)
 {
-    int j = drawable.texCoordOffset + OSGRT_SLOTS_PER_TRIANGLE * (triangle - drawable.firstTriangle) +
-            vertex;
+    int j = drawable.texCoordOffset +
+            OSGRT_SLOTS_PER_TRIANGLE * (triangle - drawable.firstTriangle) + vertex;
     vec4 pair = texelFetch(osgrt_vertexTexCoords, j / OSGRT_TEXCOORDS_PER_SLOT);
     return (j % OSGRT_TEXCOORDS_PER_SLOT) == 0 ? pair.xy : pair.zw;
 }
@@ -383,7 +547,8 @@ vec2 fetchTexCoord(SceneDrawable drawable, int triangle, int vertex)
 void fetchTriangleTexCoords(SceneDrawable drawable, int triangle, out vec2 texCoord0,
                             out vec2 texCoord1, out vec2 texCoord2)
 {
-    int j = drawable.texCoordOffset + OSGRT_SLOTS_PER_TRIANGLE * (triangle - drawable.firstTriangle);
+    int j =
+        drawable.texCoordOffset + OSGRT_SLOTS_PER_TRIANGLE * (triangle - drawable.firstTriangle);
     vec4 first = texelFetch(osgrt_vertexTexCoords, j / OSGRT_TEXCOORDS_PER_SLOT);
     vec4 second = texelFetch(osgrt_vertexTexCoords, j / OSGRT_TEXCOORDS_PER_SLOT + 1);
     bool even = (j % OSGRT_TEXCOORDS_PER_SLOT) == 0;
@@ -395,10 +560,9 @@ void fetchTriangleTexCoords(SceneDrawable drawable, int triangle, out vec2 texCo
 /// Colour of a vertex of `triangle`, which must belong to `drawable` with colorOffset >= 0.
 vec4 fetchVertexColor(SceneDrawable drawable, int triangle, int vertex)
 {
-    return texelFetch(osgrt_vertexColors, drawable.colorOffset +
-                                              OSGRT_SLOTS_PER_TRIANGLE *
-                                                  (triangle - drawable.firstTriangle) +
-                                              vertex);
+    return texelFetch(osgrt_vertexColors,
+                      drawable.colorOffset +
+                          OSGRT_SLOTS_PER_TRIANGLE * (triangle - drawable.firstTriangle) + vertex);
 }
 
 SceneTexture fetchTexture(int index)
@@ -493,9 +657,9 @@ vec4 sampleSceneTexture(int index, vec2 uv)
     int s1 = osgrt_wrapTexelCoordinate(i0.x + 1, texture.width, texture.wrapS);
     int t0 = osgrt_wrapTexelCoordinate(i0.y, texture.height, texture.wrapT);
     int t1 = osgrt_wrapTexelCoordinate(i0.y + 1, texture.height, texture.wrapT);
-    vec4 bottom = mix(osgrt_texel(texture, s0, t0, border), osgrt_texel(texture, s1, t0, border),
-                      weight.x);
-    vec4 top = mix(osgrt_texel(texture, s0, t1, border), osgrt_texel(texture, s1, t1, border),
-                   weight.x);
+    vec4 bottom =
+        mix(osgrt_texel(texture, s0, t0, border), osgrt_texel(texture, s1, t0, border), weight.x);
+    vec4 top =
+        mix(osgrt_texel(texture, s0, t1, border), osgrt_texel(texture, s1, t1, border), weight.x);
     return mix(bottom, top, weight.y);
 }

@@ -1,8 +1,8 @@
 // scene_trace.glsl: closest hit over the packed scene and the reflection loop of
 // docs/shading-model.md §5 (trace, reflect, self-intersection offset).
-#include "scene_layout.glsl"
-#include "lighting.glsl"
 #include "intersection.glsl"
+#include "lighting.glsl"
+#include "scene_layout.glsl"
 
 /// Bounce limit (docs/shading-model.md §5 maxDepth; 0 = no reflections). At most
 /// OSGRT_MAX_BOUNCES, the loop bound GLSL needs to be constant.
@@ -12,6 +12,9 @@ uniform int osgrt_maxDepth;
 /// read the vertex layout), 4 Baldwin-Weber (needs the scene packed with its rows: the layout
 /// uniform osgrt_triangleLayout, not this one, selects it; see intersectTriangle).
 uniform int osgrt_intersectionMethod;
+/// 0: the two-level BVH (bvh_traverse.glsl), 1: every drawable whose bounding sphere the ray can
+/// reach, all its triangles (switchable at run time).
+uniform int osgrt_accelerationStructure;
 /// §5.2: epsilon = 2^-16 * the largest |coordinate| of the scene, computed on the CPU.
 uniform float osgrt_rayEpsilon;
 /// What a ray that hits nothing returns: the camera's clear colour.
@@ -23,21 +26,25 @@ const int OSGRT_METHOD_GEOMETRIC = 1;
 const int OSGRT_METHOD_MOLLER_TRUMBORE = 2;
 const int OSGRT_METHOD_WATERTIGHT = 3;
 const int OSGRT_METHOD_BALDWIN_WEBER = 4;
+const int OSGRT_ACCELERATION_SPHERES = 1;
 
 struct RayHit
 {
     float t;
     int triangle;
+    /// The drawable (instance) whose copy of the triangle was hit.
+    int drawable;
     /// Weights of vertices 1 and 2 (intersection.glsl).
     vec2 st;
 };
 
 /// The one ray/triangle entry point of the tracer: triangle `index` of the packed scene with the
 /// selected test, under intersection.glsl's contract (0 < t < tMax, either face, st = weights of
-/// vertices 1 and 2). A scene packed with Baldwin-Weber rows holds no vertices, so its layout
-/// alone decides the test; otherwise the method uniform picks one of the four vertex tests.
-bool intersectTriangle(vec3 origin, vec3 direction, int index, float tMax, out float t,
-                       out vec2 st)
+/// vertices 1 and 2, any direction length: inside an instance origin and direction are in the
+/// stored frame and the direction is not unit, t stays the world ray's parameter). A scene packed
+/// with Baldwin-Weber rows holds no vertices, so its layout alone decides the test; otherwise the
+/// method uniform picks one of the four vertex tests.
+bool intersectTriangle(vec3 origin, vec3 direction, int index, float tMax, out float t, out vec2 st)
 {
     if (osgrt_baldwinWeberLayout())
     {
@@ -59,28 +66,33 @@ bool intersectTriangle(vec3 origin, vec3 direction, int index, float tMax, out f
                                 triangle.position2, tMax, t, st);
 }
 
-/// Closest hit with t > 0 over every drawable whose bounding sphere the ray can reach; ties go
-/// to the lower drawable and triangle (strict <), as in the reference (§6). direction: unit.
-bool closestHit(vec3 origin, vec3 direction, out RayHit hit)
+#include "bvh_traverse.glsl"
+
+/// Closest hit with t > 0 over every drawable whose bounding sphere the ray can reach (the
+/// instance record's world sphere), each tested triangle by triangle in its stored frame; ties
+/// go to the lower drawable and packed triangle (strict <). direction: unit.
+bool closestHitSpheres(vec3 origin, vec3 direction, inout RayHit hit)
 {
-    hit.t = 3.0e38;
-    hit.triangle = -1;
-    hit.st = vec2(0.0);
     for (int d = 0; d < osgrt_drawableCount; ++d)
     {
-        // Only the triangle range and the bound: the full record costs two more fetches.
-        int base = osgrt_drawableRecordsStart + d * OSGRT_DRAWABLE_SLOTS;
-        ivec4 range = floatBitsToInt(osgrt_record(base + 0));
-        vec4 bound = osgrt_record(base + 2);
-        if (!rayMayHitSphere(origin, direction, bound.xyz, bound.w, hit.t)) continue;
+        SceneInstance instance = fetchInstance(d);
+        if (!rayMayHitSphere(origin, direction, instance.sphereCentre, instance.sphereRadius,
+                             hit.t))
+            continue;
+        // Only the triangle range: the full record costs three more fetches.
+        ivec4 range =
+            floatBitsToInt(osgrt_record(osgrt_drawableRecordsStart + d * OSGRT_DRAWABLE_SLOTS));
+        vec3 storedOrigin = instancePointToStored(instance, origin);
+        vec3 storedDirection = instanceVectorToStored(instance, direction);
         for (int i = range.x; i < range.x + range.y; ++i)
         {
             float t;
             vec2 st;
-            if (intersectTriangle(origin, direction, i, hit.t, t, st))
+            if (intersectTriangle(storedOrigin, storedDirection, i, hit.t, t, st))
             {
                 hit.t = t;
                 hit.triangle = i;
+                hit.drawable = d;
                 hit.st = st;
             }
         }
@@ -88,20 +100,36 @@ bool closestHit(vec3 origin, vec3 direction, out RayHit hit)
     return hit.triangle >= 0;
 }
 
+/// Closest hit with t > 0 (t: distance along the unit `direction`, in world units) through the
+/// structure osgrt_accelerationStructure selects. Where two surfaces meet the ray at exactly the
+/// same t, which one wins depends on the structure's visiting order.
+bool closestHit(vec3 origin, vec3 direction, out RayHit hit)
+{
+    hit.t = 3.0e38;
+    hit.triangle = -1;
+    hit.drawable = -1;
+    hit.st = vec2(0.0);
+    if (osgrt_accelerationStructure == OSGRT_ACCELERATION_SPHERES)
+        return closestHitSpheres(origin, direction, hit);
+    return traverseBvh(origin, direction, false, hit);
+}
+
 /// The surface a ray hit, interpolated as §3 says; also returns the geometric normal.
 SurfacePoint surfaceAtHit(RayHit hit, vec3 origin, vec3 direction, out vec3 geometricNormal)
 {
-    int drawableIndex = fetchTriangleDrawableIndex(hit.triangle);
-    SceneDrawable drawable = fetchDrawable(drawableIndex);
+    SceneDrawable drawable = fetchDrawable(hit.drawable);
+    SceneInstance instance = fetchInstance(hit.drawable);
     vec3 w = vec3(1.0 - hit.st.x - hit.st.y, hit.st.x, hit.st.y);
-    geometricNormal = fetchTriangleGeometricNormal(hit.triangle);
+    // The instances of one geometry share the sign of their matrices' determinant, so the
+    // stored winding mapped to world is the winding collect gave every one of them.
+    geometricNormal = fetchTriangleGeometricNormal(hit.triangle, instance);
 
     SurfacePoint point;
-    point.drawable = drawableIndex;
+    point.drawable = hit.drawable;
     point.position = origin + hit.t * direction;
-    vec3 normal = w.x * fetchVertexNormal(hit.triangle, 0) +
-                  w.y * fetchVertexNormal(hit.triangle, 1) +
-                  w.z * fetchVertexNormal(hit.triangle, 2);
+    vec3 normal = instanceNormalToWorld(instance, w.x * fetchVertexNormal(hit.triangle, 0) +
+                                                      w.y * fetchVertexNormal(hit.triangle, 1) +
+                                                      w.z * fetchVertexNormal(hit.triangle, 2));
     point.shadingNormal = dot(normal, normal) > 0.0 ? normalize(normal) : geometricNormal;
     point.frontFacing = dot(geometricNormal, direction) < 0.0;
     point.hasColor = drawable.colorOffset >= 0;

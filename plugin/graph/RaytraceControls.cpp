@@ -21,11 +21,13 @@ RaytraceControls::RaytraceControls(const RaytraceOptions& options,
     : _settings(options), _mode(new osg::Uniform(uniformName::renderMode, 0)),
       _method(new osg::Uniform(uniformName::intersectionMethod, 0)),
       _depth(new osg::Uniform(uniformName::maxDepth, 0)),
+      _accel(new osg::Uniform(uniformName::accelerationStructure, 0)),
       _nonReflectiveInstances(nonReflectiveInstances), _packedMethod(options.method)
 {
     setMode(options.mode);
     setMethod(options.method);
     setDepth(options.depth);
+    setAccel(options.accel);
 }
 
 void RaytraceControls::setMode(RenderMode mode)
@@ -55,11 +57,18 @@ void RaytraceControls::setDepth(int depth)
     _depth->set(_settings.depth);
 }
 
+void RaytraceControls::setAccel(AccelerationStructure accel)
+{
+    _settings.accel = accel;
+    _accel->set(accel == AccelerationStructure::Spheres ? 1 : 0);
+}
+
 std::string RaytraceControls::describe() const
 {
     return std::string("raytrace: mode=") + renderModeName(_settings.mode) +
            " method=" + intersectionMethodName(_settings.method) +
-           " depth=" + std::to_string(_settings.depth);
+           " depth=" + std::to_string(_settings.depth) +
+           " accel=" + accelerationStructureName(_settings.accel);
 }
 
 } // namespace osgrt

@@ -13,9 +13,9 @@ namespace osgrt
 {
 
 /// The run-time settings of a raytrace graph: the uniforms the shaders read for the mode, the
-/// intersection method and the depth, and the group of non-reflective instances that only the
-/// "all" modes draw. Changing a setting here takes effect on the next frame, without reloading:
-/// the runtime keys (keys/RaytraceKeyHandler.h) drive it.
+/// intersection method, the depth and the acceleration structure, and the group of non-reflective
+/// instances that only the "all" modes draw. Changing a setting here takes effect on the next
+/// frame, without reloading: the runtime keys (keys/RaytraceKeyHandler.h) drive it.
 class RaytraceControls : public osg::Referenced
 {
 public:
@@ -25,10 +25,12 @@ public:
     osg::Uniform* modeUniform() const { return _mode.get(); }
     osg::Uniform* methodUniform() const { return _method.get(); }
     osg::Uniform* depthUniform() const { return _depth.get(); }
+    osg::Uniform* accelerationUniform() const { return _accel.get(); }
 
     RenderMode mode() const { return _settings.mode; }
     IntersectionMethod method() const { return _settings.method; }
     int depth() const { return _settings.depth; }
+    AccelerationStructure accel() const { return _settings.accel; }
 
     void setMode(RenderMode mode);
     /// Switches the ray/triangle test among methodsSharingPackedData() of the method the graph
@@ -37,8 +39,9 @@ public:
     bool setMethod(IntersectionMethod method);
     /// Clamped to minimumDepth .. maximumDepth.
     void setDepth(int depth);
+    void setAccel(AccelerationStructure accel);
 
-    /// One line for the console: mode, method, depth.
+    /// One line for the console: mode, method, depth, acceleration structure.
     std::string describe() const;
 
 private:
@@ -46,6 +49,7 @@ private:
     osg::ref_ptr<osg::Uniform> _mode;
     osg::ref_ptr<osg::Uniform> _method;
     osg::ref_ptr<osg::Uniform> _depth;
+    osg::ref_ptr<osg::Uniform> _accel;
     osg::observer_ptr<osg::Node> _nonReflectiveInstances;
     /// The method the scene was packed for.
     IntersectionMethod _packedMethod;

@@ -19,7 +19,7 @@ namespace osgrt
 namespace
 {
 
-/// After the six buffer textures: unit 0 stays free for a shared drawable's own texture.
+/// The eight buffer textures start here: unit 0 stays free for a shared drawable's own texture.
 constexpr unsigned int firstPackedSceneUnit = 1;
 
 /// osgViewer's default clear colour until the first cull replaces it with the camera's.
@@ -87,8 +87,9 @@ RaytraceGraph buildRaytraceGraph(osg::Node& model, const CollectedScene& collect
     setReflectionPassState(*state, packed);
     secondPass->setCullCallback(new ContextSupportCallback(state, &program, forced, packed,
                                                            firstPackedSceneUnit, fileName));
-    for (osg::Uniform* control : {graph.controls->modeUniform(), graph.controls->methodUniform(),
-                                  graph.controls->depthUniform()})
+    for (osg::Uniform* control :
+         {graph.controls->modeUniform(), graph.controls->methodUniform(),
+          graph.controls->depthUniform(), graph.controls->accelerationUniform()})
     {
         control->setDataVariance(osg::Object::DYNAMIC);
         state->addUniform(control);

@@ -32,7 +32,7 @@ struct RaytraceGraph
 ///     root
 ///     ├── pass 1: the user's model, unchanged, in RenderBin 1
 ///     └── pass 2: RenderBin 2, Depth LEQUAL (no depth write), blend ADD with
-///         SRC_ALPHA / ONE_MINUS_SRC_ALPHA, `program`, the packed scene (units 1..6)
+///         SRC_ALPHA / ONE_MINUS_SRC_ALPHA, `program`, the packed scene (units 1..8)
 ///         ├── reflective instances   (DrawableInstance.h, one per reflective drawable)
 ///         └── non-reflective instances (node mask 0 unless the mode is fixed-all/shader-all)
 ///

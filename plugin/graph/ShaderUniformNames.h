@@ -11,6 +11,8 @@ namespace osgrt::uniformName
 constexpr const char* renderMode = "osgrt_renderMode";
 /// int: 0 barycentric, 1 geometric.
 constexpr const char* intersectionMethod = "osgrt_intersectionMethod";
+/// int: 0 the BVH, 1 the bounding-sphere scan.
+constexpr const char* accelerationStructure = "osgrt_accelerationStructure";
 /// int: bounce limit.
 constexpr const char* maxDepth = "osgrt_maxDepth";
 /// int: position of the debug= output in allDebugOutputs(); 0 draws the reflection.

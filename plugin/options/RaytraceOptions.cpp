@@ -54,6 +54,14 @@ std::string acceptedDebugOutputs()
     return names;
 }
 
+std::string acceptedAccelerationStructures()
+{
+    std::string names;
+    for (AccelerationStructure accel : allAccelerationStructures())
+        names += (names.empty() ? "" : "|") + std::string(accelerationStructureName(accel));
+    return names;
+}
+
 bool parseDepth(const std::string& value, int& depth)
 {
     if (value.empty()) return false;
@@ -118,6 +126,18 @@ const char* debugOutputName(DebugOutput output)
     return "";
 }
 
+const char* accelerationStructureName(AccelerationStructure accel)
+{
+    return accel == AccelerationStructure::Bvh ? "bvh" : "spheres";
+}
+
+const std::vector<AccelerationStructure>& allAccelerationStructures()
+{
+    static const std::vector<AccelerationStructure> structures = {AccelerationStructure::Bvh,
+                                                                  AccelerationStructure::Spheres};
+    return structures;
+}
+
 const std::vector<RenderMode>& allRenderModes()
 {
     static const std::vector<RenderMode> modes = {RenderMode::FixedReflective, RenderMode::FixedAll,
@@ -162,6 +182,7 @@ bool applyRaytraceOptions(const std::string& text, RaytraceOptions& options, std
     const std::string accepted =
         "accepted: depth=" + std::to_string(minimumDepth) + ".." + std::to_string(maximumDepth) +
         ", mode=" + acceptedModes() + ", method=" + acceptedMethods() +
+        ", accel=" + acceptedAccelerationStructures() +
         ", reflect=NAME_GLOB:COEF, debug=" + acceptedDebugOutputs() + ", stats";
     for (const std::string& token : tokens(text))
     {
@@ -226,6 +247,22 @@ bool applyRaytraceOptions(const std::string& text, RaytraceOptions& options, std
             {
                 error = "raytrace option '" + token + "': debug must be one of " +
                         acceptedDebugOutputs();
+                return false;
+            }
+        }
+        else if (key == "accel" && equals != std::string::npos)
+        {
+            bool found = false;
+            for (AccelerationStructure accel : allAccelerationStructures())
+                if (value == accelerationStructureName(accel))
+                {
+                    options.accel = accel;
+                    found = true;
+                }
+            if (!found)
+            {
+                error = "raytrace option '" + token + "': accel must be one of " +
+                        acceptedAccelerationStructures();
                 return false;
             }
         }

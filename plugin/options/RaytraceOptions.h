@@ -40,6 +40,13 @@ enum class DebugOutput
     ReflectionDirection ///< the ray's unit direction
 };
 
+/// How a reflected ray finds its closest hit (shaders/scene_trace.glsl).
+enum class AccelerationStructure
+{
+    Bvh,    ///< the two-level BVH (shaders/bvh_traverse.glsl)
+    Spheres ///< every drawable whose bounding sphere the ray can reach, all its triangles
+};
+
 /// Everything the pseudo-loader accepts, with its defaults.
 struct RaytraceOptions
 {
@@ -49,6 +56,7 @@ struct RaytraceOptions
     /// Watertight: the one test under which no ray slips between two triangles sharing an edge
     /// (plugin/options/README.md).
     IntersectionMethod method = IntersectionMethod::Watertight;
+    AccelerationStructure accel = AccelerationStructure::Bvh;
     std::vector<ReflectRule> reflectRules;
     /// Print the packing statistics (PackStats::report) with OSG_NOTICE.
     bool stats = false;
@@ -63,9 +71,11 @@ constexpr int maximumDepth = 8;
 const char* renderModeName(RenderMode mode);
 const char* intersectionMethodName(IntersectionMethod method);
 const char* debugOutputName(DebugOutput output);
+const char* accelerationStructureName(AccelerationStructure accel);
 /// Every mode and method, in the order the runtime keys cycle them.
 const std::vector<RenderMode>& allRenderModes();
 const std::vector<IntersectionMethod>& allIntersectionMethods();
+const std::vector<AccelerationStructure>& allAccelerationStructures();
 /// Every debug output, Off first (the shader's uniform holds the position in this list).
 const std::vector<DebugOutput>& allDebugOutputs();
 

@@ -1,7 +1,11 @@
 # Stage 2, "pack": CollectedScene -> buffer textures in the layout of shaders/scene_layout.glsl.
 add_library(osgrt_pack STATIC
   BaldwinWeberTransform.cpp
+  BottomLevel.cpp
+  BvhBuilder.cpp
+  GeometryInstancing.cpp
   ImageToRGBA8.cpp
+  InstanceTable.cpp
   LayoutWriters.cpp
   MaterialTable.cpp
   MaxTextureBufferSizeQuery.cpp

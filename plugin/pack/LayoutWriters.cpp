@@ -27,23 +27,21 @@ std::int32_t drawableFlags(const CollectedDrawable& drawable)
            (drawable.texGen.valid() ? layout::drawable::flagTexGen : 0);
 }
 
-/// The Baldwin-Weber layout of one drawable's triangles: rows 0..2 of each triangle's transform
-/// in its first three slots, the drawable index in the fourth. The rows act on rebased
-/// coordinates; the vertices are rebased in double before the transform is computed, so the
-/// rows are rounded to float once.
-void writeBaldwinWeberRows(const CollectedDrawable& drawable, std::int32_t drawableIndex,
-                           const osg::Vec3d& origin, FloatSlotWriter& out)
+/// The Baldwin-Weber layout of one stored triangle: rows 0..2 of its transform in the first
+/// three slots from `slot`, the owning drawable's index and the triangle's collected index in the
+/// fourth. The rows are computed
+/// from the stored triangle (BottomLevel.h: in the geometry's stored frame, the frame in which
+/// the BVH traversal hands rays to intersectTriangle), widened to double, so they describe
+/// exactly the triangle the node boxes enclose and are rounded to float once.
+void writeBaldwinWeberRows(const std::vector<osg::Vec3f>& storedPositions, std::size_t triangle,
+                           std::int32_t drawableIndex, std::size_t slot, FloatSlotWriter& out)
 {
-    const std::size_t slots = layout::baldwinWeberSlotsPerTriangle;
-    for (std::size_t t = 0; 3 * t + 2 < drawable.positions.size(); ++t)
-    {
-        const BaldwinWeberRows rows = baldwinWeberRows(drawable.positions[3 * t] - origin,
-                                                       drawable.positions[3 * t + 1] - origin,
-                                                       drawable.positions[3 * t + 2] - origin);
-        for (std::size_t row = 0; row < 3; ++row)
-            out.set(slots * t + row, rows.row[row]);
-        out.setInts(slots * t + 3, drawableIndex, 0, 0, 0);
-    }
+    const BaldwinWeberRows rows = baldwinWeberRows(osg::Vec3d(storedPositions[3 * triangle]),
+                                                   osg::Vec3d(storedPositions[3 * triangle + 1]),
+                                                   osg::Vec3d(storedPositions[3 * triangle + 2]));
+    for (std::size_t row = 0; row < 3; ++row)
+        out.set(slot + row, rows.row[row]);
+    out.setInts(slot + 3, drawableIndex, std::int32_t(triangle), 0, 0);
 }
 
 } // namespace
@@ -103,8 +101,8 @@ void writeDrawables(const CollectedScene& scene, const ScenePlan& plan, float* r
         const DrawablePlan& entry = plan.drawables[i];
         FloatSlotWriter out(records + 4 * layout::drawableSlots * i);
         out.setInts(layout::drawable::ranges, entry.firstTriangle,
-                    std::int32_t(drawable.triangleCount()), entry.materialIndex,
-                    entry.textureIndex);
+                    std::int32_t(plan.geometries[std::size_t(entry.geometry)].triangleCount),
+                    entry.materialIndex, entry.textureIndex);
         out.set(layout::drawable::attributes, intBitsToFloat(entry.texCoordOffset),
                 intBitsToFloat(entry.colorOffset), intBitsToFloat(drawableFlags(drawable)),
                 drawable.reflectionCoefficient);
@@ -130,56 +128,128 @@ void writeTextureDirectory(const TextureTable& table, float* records)
     }
 }
 
-void writeVertices(const CollectedScene& scene, const ScenePlan& plan, PackedScene& packed)
+void writeVertices(const CollectedScene& scene, const ScenePlan& plan, const BottomLevel& bottom,
+                   PackedScene& packed)
 {
     float* positions = floats(packed.trianglePositions);
     float* normals = floats(packed.triangleNormals);
     float* texCoords = floats(packed.vertexTexCoords);
     float* colors = floats(packed.vertexColors);
-    for (std::size_t d = 0; d < scene.drawables.size(); ++d)
+    packed.triangleSource.assign(plan.triangles, 0);
+    const bool rows = plan.triangleLayout == TriangleLayout::BaldwinWeberRows;
+    for (std::size_t g = 0; g < plan.geometries.size(); ++g)
     {
-        const CollectedDrawable& drawable = scene.drawables[d];
-        const DrawablePlan& entry = plan.drawables[d];
-        const bool rows = plan.triangleLayout == TriangleLayout::BaldwinWeberRows;
-        const float drawableIndex = intBitsToFloat(std::int32_t(d));
-        FloatSlotWriter positionOut(positions +
-                                    4 * std::size_t(positionSlotsPerTriangle(plan.triangleLayout)) *
-                                        std::size_t(entry.firstTriangle));
-        FloatSlotWriter normalOut(normals +
-                                  4 * layout::slotsPerTriangle * std::size_t(entry.firstTriangle));
-        if (rows) writeBaldwinWeberRows(drawable, std::int32_t(d), plan.origin, positionOut);
-        for (std::size_t v = 0; v < drawable.positions.size(); ++v)
+        const GeometryPlan& geometry = plan.geometries[g];
+        const GeometryTriangles& stored = bottom.geometries[g];
+        const CollectedDrawable& drawable = scene.drawables[geometry.representative];
+        const std::int32_t ownerIndex = std::int32_t(geometry.representative);
+        const float owner = intBitsToFloat(ownerIndex);
+        const std::size_t first = std::size_t(geometry.firstTriangle);
+        const std::size_t positionSlots = positionSlotsPerTriangle(plan.triangleLayout);
+        FloatSlotWriter positionOut(positions + 4 * positionSlots * first);
+        FloatSlotWriter normalOut(normals + 4 * layout::slotsPerTriangle * first);
+        for (std::size_t t = 0; t < geometry.triangleCount; ++t)
         {
-            if (!rows)
+            const std::size_t source = std::size_t(stored.bvh.order[t]);
+            packed.triangleSource[first + t] = int(source);
+            if (rows)
+                writeBaldwinWeberRows(stored.positions, source, ownerIndex, positionSlots * t,
+                                      positionOut);
+            for (std::size_t v = 0; v < 3; ++v)
             {
-                const osg::Vec3f p = rebase(drawable.positions[v], plan.origin);
-                positionOut.set(v, p.x(), p.y(), p.z(), v % 3 == 0 ? drawableIndex : 0.f);
+                const std::size_t in = 3 * source + v;
+                const std::size_t out = 3 * t + v;
+                if (!rows)
+                {
+                    const osg::Vec3f& p = stored.positions[in];
+                    // w: the owner on vertex 0, the collected triangle index on vertex 1.
+                    const float w =
+                        v == 0 ? owner : (v == 1 ? intBitsToFloat(std::int32_t(source)) : 0.f);
+                    positionOut.set(out, p.x(), p.y(), p.z(), w);
+                }
+                const osg::Vec3f& n = stored.normals[in];
+                normalOut.set(out, n.x(), n.y(), n.z(), 0.f);
+                if (geometry.texCoordOffset >= 0)
+                {
+                    // Texcoord j fills floats 2j and 2j+1: two per slot, as the layout says.
+                    // Collect gives every textured drawable one texcoord per vertex; GL's
+                    // current texcoord (0,0) stands in should one ever be missing.
+                    const osg::Vec2 uv = in < drawable.texCoords.size() ? drawable.texCoords[in]
+                                                                        : osg::Vec2(0.f, 0.f);
+                    float* pair = texCoords + 2 * (std::size_t(geometry.texCoordOffset) + out);
+                    pair[0] = uv.x();
+                    pair[1] = uv.y();
+                }
+                if (geometry.colorOffset >= 0 && in < drawable.colors.size())
+                    FloatSlotWriter(colors + 4 * std::size_t(geometry.colorOffset))
+                        .set(out, drawable.colors[in]);
             }
-            // Collect always gives one normal per vertex; a zero normal is the safe stand-in.
-            const osg::Vec3d n = v < drawable.normals.size() ? drawable.normals[v] : osg::Vec3d();
-            normalOut.set(v, float(n.x()), float(n.y()), float(n.z()), 0.f);
         }
-        if (entry.texCoordOffset >= 0)
+    }
+}
+
+void writeBottomLevel(const ScenePlan& plan, const BottomLevel& bottom, PackedBuffer& nodes)
+{
+    FloatSlotWriter out(floats(nodes));
+    std::size_t slot = 0;
+    for (std::size_t g = 0; g < plan.geometries.size(); ++g)
+    {
+        const Bvh& bvh = bottom.geometries[g].bvh;
+        const std::int32_t firstNode = std::int32_t(slot / layout::bvhNodeSlots);
+        for (const BvhNode& node : bvh.nodes)
         {
-            // Texcoord j fills floats 2j and 2j+1: two per slot, as the layout says.
-            float* out = texCoords + 2 * std::size_t(entry.texCoordOffset);
-            for (std::size_t v = 0; v < drawable.positions.size(); ++v)
-            {
-                // Collect gives every textured drawable one texcoord per vertex; GL's current
-                // texcoord (0,0) stands in should one ever be missing.
-                const osg::Vec2 uv =
-                    v < drawable.texCoords.size() ? drawable.texCoords[v] : osg::Vec2(0.f, 0.f);
-                out[2 * v] = uv.x();
-                out[2 * v + 1] = uv.y();
-            }
+            const std::int32_t first = node.count > 0
+                                           ? plan.geometries[g].firstTriangle + node.first
+                                           : firstNode + node.first;
+            out.set(slot++, node.box.xMin(), node.box.yMin(), node.box.zMin(),
+                    intBitsToFloat(first));
+            out.set(slot++, node.box.xMax(), node.box.yMax(), node.box.zMax(),
+                    intBitsToFloat(node.count));
         }
-        if (entry.colorOffset >= 0)
-        {
-            FloatSlotWriter colorOut(colors + 4 * std::size_t(entry.colorOffset));
-            for (std::size_t v = 0; v < std::min(drawable.colors.size(), drawable.positions.size());
-                 ++v)
-                colorOut.set(v, drawable.colors[v]);
-        }
+    }
+}
+
+namespace
+{
+
+/// Rows of the column-vector 3x4 matrix that OSG's row-vector matrix `m` is the transpose of.
+void setMatrixRows(FloatSlotWriter& out, std::size_t slot, const osg::Matrixd& m)
+{
+    for (int row = 0; row < 3; ++row)
+        out.set(slot + std::size_t(row), float(m(0, row)), float(m(1, row)), float(m(2, row)),
+                float(m(3, row)));
+}
+
+} // namespace
+
+void writeInstances(const InstanceTable& table, int topLevelNodesStart, PackedBuffer& instances)
+{
+    FloatSlotWriter out(floats(instances));
+    for (std::size_t d = 0; d < table.instances().size(); ++d)
+    {
+        const InstanceTable::Instance& instance = table.instances()[d];
+        const std::size_t base = d * layout::instanceSlots;
+        setMatrixRows(out, base + layout::instance::toWorld, instance.storedToWorld);
+        setMatrixRows(out, base + layout::instance::toStored, instance.worldToStored);
+        const osg::Vec3d& centre = instance.worldSphere.center();
+        out.set(base + layout::instance::sphere, float(centre.x()), float(centre.y()),
+                float(centre.z()), float(instance.worldSphere.radius()));
+        out.setInts(base + layout::instance::links,
+                    table.geometries()[std::size_t(instance.geometry)].rootNode, instance.geometry,
+                    0, 0);
+    }
+    std::size_t slot = std::size_t(topLevelNodesStart);
+    const Bvh& top = table.topLevel();
+    for (const BvhNode& node : top.nodes)
+    {
+        // Leaves hold one instance: its drawable index replaces the position in the order.
+        const std::int32_t first =
+            node.count > 0
+                ? table.topLevelDrawables()[std::size_t(top.order[std::size_t(node.first)])]
+                : node.first;
+        out.set(slot++, node.box.xMin(), node.box.yMin(), node.box.zMin(), intBitsToFloat(first));
+        out.set(slot++, node.box.xMax(), node.box.yMax(), node.box.zMax(),
+                intBitsToFloat(node.count));
     }
 }
 

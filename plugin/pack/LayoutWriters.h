@@ -2,6 +2,8 @@
 #define OSGRT_PACK_LAYOUTWRITERS_H
 
 #include "collect/CollectedScene.h"
+#include "pack/BottomLevel.h"
+#include "pack/InstanceTable.h"
 #include "pack/PackedScene.h"
 #include "pack/ScenePlan.h"
 
@@ -16,9 +18,16 @@ void writeLights(const CollectedScene& scene, const osg::Vec3d& origin, float* r
 void writeMaterials(const MaterialTable& table, float* records);
 void writeDrawables(const CollectedScene& scene, const ScenePlan& plan, float* records);
 void writeTextureDirectory(const TextureTable& table, float* records);
-/// Positions (or the Baldwin-Weber rows, as plan.triangleLayout says), normals, texcoords and
-/// colours, into the four vertex buffers of `packed`.
-void writeVertices(const CollectedScene& scene, const ScenePlan& plan, PackedScene& packed);
+/// Positions (or the Baldwin-Weber rows, as plan.triangleLayout says), normals (as BottomLevel
+/// stored them), texcoords and colours of every geometry, in its BVH's leaf order, into the four
+/// vertex buffers of `packed`; fills packed.triangleSource.
+void writeVertices(const CollectedScene& scene, const ScenePlan& plan, const BottomLevel& bottom,
+                   PackedScene& packed);
+/// Every geometry's BVH nodes into osgrt_bvhNodes.
+void writeBottomLevel(const ScenePlan& plan, const BottomLevel& bottom, PackedBuffer& nodes);
+/// The instance records and the top-level nodes into osgrt_instances (slots 0 ..
+/// topLevelNodesStart - 1, then the nodes). Rewritten every frame in which an instance moves.
+void writeInstances(const InstanceTable& table, int topLevelNodesStart, PackedBuffer& instances);
 /// Every distinct image, converted to RGBA8 at its texel offset.
 void writeTexels(const TextureTable& table, PackedBuffer& texels);
 

@@ -11,10 +11,20 @@ std::size_t PackStats::geometryBytes() const
     return positionBytes + normalBytes + texCoordBytes + colorBytes;
 }
 
+std::size_t PackStats::bvhBytes() const
+{
+    return bottomLevelBytes + instanceBytes;
+}
+
+double PackStats::bvhBytesPerTriangle() const
+{
+    return triangles == 0 ? 0.0 : double(bottomLevelBytes) / double(triangles);
+}
+
 std::size_t PackStats::totalBytes() const
 {
     return lightBytes + materialBytes + drawableBytes + textureDirectoryBytes + geometryBytes() +
-           texelBytes;
+           texelBytes + bvhBytes();
 }
 
 double PackStats::geometryBytesPerTriangle() const
@@ -61,6 +71,16 @@ std::string PackStats::report() const
     line(out, "vertex colours", colorBytes, "coloured triangles only");
     line(out, "texels", texelBytes,
          std::to_string(texels) + " RGBA8 texels of " + std::to_string(textureImages) + " images");
+    line(out, "bottom-level BVH", bottomLevelBytes,
+         std::to_string(bottomLevelNodes) + " nodes of " + std::to_string(bytesPerNode) +
+             " bytes over " + std::to_string(geometries) + " geometries (" +
+             std::to_string(instancedDrawables) + " drawables instance one), depth " +
+             std::to_string(bottomLevelDepth));
+    line(out, "instances", instanceBytes,
+         std::to_string(drawables) + " records, " + std::to_string(topLevelNodes) +
+             " top-level nodes, depth " + std::to_string(topLevelDepth));
+    out << "  BVH built in " << std::fixed << std::setprecision(1) << bvhBuildMilliseconds
+        << " ms; " << bvhBytesPerTriangle() << " bytes of bottom level per triangle\n";
     out << "  total " << totalBytes() << " bytes; per triangle " << std::fixed
         << std::setprecision(1) << geometryBytesPerTriangle() << " bytes of geometry, "
         << totalBytesPerTriangle() << " bytes in all\n";

@@ -42,8 +42,27 @@ struct PackStats
     std::size_t colorBytes = 0;
     std::size_t texelBytes = 0;
 
+    /// Distinct geometries stored, and drawables that instance one an earlier drawable stored
+    /// (drawables == geometries + instancedDrawables).
+    unsigned int geometries = 0;
+    unsigned int instancedDrawables = 0;
+    unsigned int bottomLevelNodes = 0;
+    unsigned int topLevelNodes = 0;
+    std::size_t bytesPerNode = 0;
+    std::size_t bottomLevelBytes = 0;
+    /// Instance records and top-level nodes.
+    std::size_t instanceBytes = 0;
+    int topLevelDepth = -1;
+    int bottomLevelDepth = -1;
+    /// Wall-clock time of building both levels.
+    double bvhBuildMilliseconds = 0.0;
+
     /// Positions, normals, texcoords and colours: the bytes that grow with the triangle count.
     std::size_t geometryBytes() const;
+    /// Both BVH levels and the instance records.
+    std::size_t bvhBytes() const;
+    /// bottomLevelBytes / triangles (0 without triangles).
+    double bvhBytesPerTriangle() const;
     std::size_t totalBytes() const;
     /// geometryBytes() / triangles (0 for a scene without triangles).
     double geometryBytesPerTriangle() const;

@@ -1,12 +1,19 @@
 #include "pack/PackedScene.h"
 
+#include "pack/SceneLayout.h"
+
 namespace osgrt
 {
 
 std::vector<const PackedBuffer*> PackedScene::buffers() const
 {
-    return {&sceneRecords,    &trianglePositions, &triangleNormals,
-            &vertexTexCoords, &vertexColors,      &textureTexels};
+    return {&sceneRecords, &trianglePositions, &triangleNormals, &vertexTexCoords,
+            &vertexColors, &textureTexels,     &bvhNodes,        &instances};
+}
+
+bool PackedScene::bvhFitsStack() const
+{
+    return bvhTraversalDepth <= layout::bvhStackSize;
 }
 
 std::vector<TextureBufferRequirement> PackedScene::requirements() const

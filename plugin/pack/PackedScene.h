@@ -1,6 +1,7 @@
 #ifndef OSGRT_PACK_PACKEDSCENE_H
 #define OSGRT_PACK_PACKEDSCENE_H
 
+#include "pack/InstanceTable.h"
 #include "pack/PackStats.h"
 #include "pack/TextureBufferLimit.h"
 #include "pack/TriangleLayout.h"
@@ -44,6 +45,10 @@ struct PackedScene
     PackedBuffer vertexTexCoords;
     PackedBuffer vertexColors;
     PackedBuffer textureTexels;
+    PackedBuffer bvhNodes;
+    /// Instance records and top-level nodes: the one buffer a moving transform rewrites (its
+    /// osg::Image is dirtied; the other seven stay as uploaded).
+    PackedBuffer instances;
 
     int lightCount = 0;
     int materialCount = 0;
@@ -55,6 +60,8 @@ struct PackedScene
     int textureRecordsStart = 0;
     /// What osgrt_trianglePositions holds (the osgrt_triangleLayout uniform).
     TriangleLayout triangleLayout = TriangleLayout::Vertices;
+    int topLevelNodesStart = 0;
+    int topLevelNodeCount = 0;
 
     /// The rebasing origin in double: packed positions are float(world - origin). A consumer
     /// that needs more than the float uniform gives composes it into matrices in double.
@@ -64,6 +71,16 @@ struct PackedScene
     /// untextured or its texture was rejected), for stages that need them on the CPU.
     std::vector<int> drawableMaterial;
     std::vector<int> drawableTexture;
+    /// Per stored triangle: its index among the collected triangles of its geometry's
+    /// representative drawable (GeometryPlan::representative), i.e. which one the BVH order put
+    /// there.
+    std::vector<int> triangleSource;
+
+    /// The top level on the CPU: instances, their matrices and the top-level BVH, from which
+    /// `instances` is written (writeInstances in LayoutWriters.h).
+    InstanceTable instanceTable;
+    /// Top-level depth plus the deepest bottom-level depth: the traversal stack entries needed.
+    int bvhTraversalDepth = 0;
 
     PackStats stats;
 
@@ -71,10 +88,13 @@ struct PackedScene
     /// each, for the caller to report with the name of the file.
     std::vector<std::string> warnings;
 
-    /// The six buffers, in the order of the table in shaders/scene_layout.glsl.
+    /// True when the BVH fits the shader's traversal stack (layout::bvhStackSize).
+    bool bvhFitsStack() const;
+
+    /// The eight buffers, in the order of the table in shaders/scene_layout.glsl.
     std::vector<const PackedBuffer*> buffers() const;
 
-    /// The six buffers' requirements, in the same order.
+    /// The eight buffers' requirements, in the same order.
     std::vector<TextureBufferRequirement> requirements() const;
 };
 

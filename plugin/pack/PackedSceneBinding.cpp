@@ -42,7 +42,9 @@ void bindPackedSceneUniforms(const PackedScene& packed, osg::StateSet& stateSet,
         {layout::uniform::materialRecordsStart, packed.materialRecordsStart},
         {layout::uniform::drawableRecordsStart, packed.drawableRecordsStart},
         {layout::uniform::textureRecordsStart, packed.textureRecordsStart},
-        {layout::uniform::triangleLayout, triangleLayoutUniformValue(packed.triangleLayout)}};
+        {layout::uniform::triangleLayout, triangleLayoutUniformValue(packed.triangleLayout)},
+        {layout::uniform::topLevelNodesStart, packed.topLevelNodesStart},
+        {layout::uniform::topLevelNodeCount, packed.topLevelNodeCount}};
     for (const auto& count : counts)
         stateSet.addUniform(new osg::Uniform(count.name, count.value));
     stateSet.addUniform(new osg::Uniform(layout::uniform::sceneOrigin, osg::Vec3f(packed.origin)));

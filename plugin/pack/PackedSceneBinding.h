@@ -10,10 +10,10 @@ namespace osgrt
 
 /// Texture units bindPackedScene occupies: one per buffer texture, however many scene textures
 /// there are (their texels all live in osgrt_textureTexels).
-constexpr unsigned int packedSceneTextureUnits = 6;
+constexpr unsigned int packedSceneTextureUnits = 8;
 
-/// Makes `packed` readable by a program that includes shaders/scene_layout.glsl: binds its six
-/// buffer textures to units firstUnit .. firstUnit + 5 with
+/// Makes `packed` readable by a program that includes shaders/scene_layout.glsl: binds its eight
+/// buffer textures to units firstUnit .. firstUnit + 7 with
 /// setTextureAttributeAndModes(unit, textureBuffer, ON), in the order of PackedScene::buffers(),
 /// and adds the sampler uniforms (set to those units), the counts, the record starts and
 /// osgrt_sceneOrigin (layout::uniform in SceneLayout.h).
@@ -23,7 +23,7 @@ constexpr unsigned int packedSceneTextureUnits = 6;
 void bindPackedScene(const PackedScene& packed, osg::StateSet& stateSet, unsigned int firstUnit);
 
 /// bindPackedScene's two halves: the uniforms, which cost nothing where no program reads them,
-/// and the six buffer textures, which a context uploads as soon as it compiles the StateSet.
+/// and the eight buffer textures, which a context uploads as soon as it compiles the StateSet.
 void bindPackedSceneUniforms(const PackedScene& packed, osg::StateSet& stateSet,
                              unsigned int firstUnit);
 void bindPackedSceneTextures(const PackedScene& packed, osg::StateSet& stateSet,

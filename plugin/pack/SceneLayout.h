@@ -32,6 +32,21 @@ constexpr int vertices = 0;
 constexpr int baldwinWeberRows = 1;
 } // namespace triangleLayout
 
+constexpr int bvhNodeSlots = 2;
+constexpr int instanceSlots = 8;
+/// Entries of the GLSL traversal stack: the top-level depth plus the deepest bottom-level depth
+/// may not exceed it.
+constexpr int bvhStackSize = 64;
+
+/// Field slots within an instance record.
+namespace instance
+{
+constexpr int toWorld = 0;
+constexpr int toStored = 3;
+constexpr int sphere = 6;
+constexpr int links = 7;
+} // namespace instance
+
 /// Field slots within a light record.
 namespace light
 {
@@ -86,6 +101,10 @@ constexpr const char* triangleNormals = "osgrt_triangleNormals";
 constexpr const char* vertexTexCoords = "osgrt_vertexTexCoords";
 constexpr const char* vertexColors = "osgrt_vertexColors";
 constexpr const char* textureTexels = "osgrt_textureTexels";
+constexpr const char* bvhNodes = "osgrt_bvhNodes";
+constexpr const char* instances = "osgrt_instances";
+constexpr const char* topLevelNodesStart = "osgrt_topLevelNodesStart";
+constexpr const char* topLevelNodeCount = "osgrt_topLevelNodeCount";
 constexpr const char* lightCount = "osgrt_lightCount";
 constexpr const char* materialCount = "osgrt_materialCount";
 constexpr const char* drawableCount = "osgrt_drawableCount";

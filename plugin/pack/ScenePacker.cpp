@@ -1,5 +1,7 @@
 #include "pack/ScenePacker.h"
 
+#include "pack/BottomLevel.h"
+#include "pack/InstanceTable.h"
 #include "pack/LayoutWriters.h"
 #include "pack/SceneLayout.h"
 #include "pack/ScenePlan.h"
@@ -8,6 +10,7 @@
 #include <osg/BufferObject>
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 
 namespace osgrt
@@ -16,8 +19,9 @@ namespace osgrt
 namespace
 {
 
-/// An image one row of max(1, slots) zeroed texels, and the TextureBuffer that uploads it once
-/// (GL_STATIC_DRAW: the scene is packed once; TextureBuffer's own default is GL_STREAM_DRAW).
+/// An image one row of max(1, slots) zeroed texels, and the TextureBuffer that uploads it
+/// (GL_STATIC_DRAW: the scene is packed once; TextureBuffer's own default is GL_STREAM_DRAW;
+/// GL_DYNAMIC_DRAW for the instances, which moving transforms rewrite).
 PackedBuffer allocateBuffer(const TextureBufferRequirement& requirement, const char* sampler)
 {
     PackedBuffer buffer;
@@ -33,7 +37,9 @@ PackedBuffer allocateBuffer(const TextureBufferRequirement& requirement, const c
     std::memset(buffer.image->data(), 0, buffer.image->getTotalSizeInBytes());
 
     osg::ref_ptr<osg::VertexBufferObject> bufferObject = new osg::VertexBufferObject;
-    bufferObject->setUsage(GL_STATIC_DRAW_ARB);
+    // The instances buffer is rewritten when transforms move; the others never change.
+    const bool dynamic = std::string(sampler) == layout::uniform::instances;
+    bufferObject->setUsage(dynamic ? GL_DYNAMIC_DRAW_ARB : GL_STATIC_DRAW_ARB);
     buffer.image->setBufferObject(bufferObject.get());
 
     buffer.texture = new osg::TextureBuffer;
@@ -44,7 +50,8 @@ PackedBuffer allocateBuffer(const TextureBufferRequirement& requirement, const c
     return buffer;
 }
 
-void fillStats(const CollectedScene& scene, const ScenePlan& plan, PackStats& stats)
+void fillStats(const CollectedScene& scene, const ScenePlan& plan, const BottomLevel& bottom,
+               const InstanceTable& table, PackStats& stats)
 {
     stats.drawables = unsigned(scene.drawables.size());
     stats.triangles = unsigned(plan.triangles);
@@ -72,6 +79,17 @@ void fillStats(const CollectedScene& scene, const ScenePlan& plan, PackStats& st
     stats.texCoordBytes = plan.texCoords * (slot / layout::texCoordsPerSlot);
     stats.colorBytes = plan.colors * slot;
     stats.texelBytes = plan.textures.texelCount() * layout::texelSlotBytes;
+
+    stats.geometries = unsigned(plan.geometries.size());
+    stats.instancedDrawables = unsigned(scene.drawables.size() - plan.geometries.size());
+    stats.bottomLevelNodes = unsigned(bottom.nodeCount);
+    stats.topLevelNodes = unsigned(table.topLevel().nodes.size());
+    stats.bytesPerNode = layout::bvhNodeSlots * slot;
+    stats.bottomLevelBytes = bottom.nodeCount * stats.bytesPerNode;
+    stats.instanceBytes = scene.drawables.size() * layout::instanceSlots * slot +
+                          table.topLevel().nodes.size() * stats.bytesPerNode;
+    stats.topLevelDepth = table.topLevel().depth;
+    stats.bottomLevelDepth = bottom.maxDepth;
 }
 
 } // namespace
@@ -80,13 +98,32 @@ bool packScene(const CollectedScene& scene, GLint maxTextureBufferTexels, Packed
                std::string& error, TriangleLayout triangleLayout)
 {
     const ScenePlan plan = planScene(scene, triangleLayout);
-    const std::vector<TextureBufferRequirement> requirements = bufferRequirements(scene, plan);
+
+    const auto buildStart = std::chrono::steady_clock::now();
+    BottomLevel bottom = buildBottomLevel(scene, plan);
+    std::vector<int> drawableGeometry;
+    std::vector<osg::Matrixd> worldMatrices;
+    std::vector<osg::BoundingSphered> worldSpheres;
+    for (std::size_t d = 0; d < scene.drawables.size(); ++d)
+    {
+        drawableGeometry.push_back(plan.drawables[d].geometry);
+        worldMatrices.push_back(scene.drawables[d].worldMatrix);
+        worldSpheres.push_back(scene.drawables[d].worldBound);
+    }
+    InstanceTable table(bottom.tableGeometries, drawableGeometry, worldMatrices, worldSpheres,
+                        plan.origin);
+    const std::chrono::duration<double, std::milli> buildTime =
+        std::chrono::steady_clock::now() - buildStart;
+
+    const std::vector<TextureBufferRequirement> requirements =
+        bufferRequirements(scene, plan, bottom.nodeCount, table.topLevel().nodes.size());
     if (!checkTextureBufferLimit(requirements, maxTextureBufferTexels, error)) return false;
 
     PackedScene result;
     PackedBuffer* buffers[] = {&result.sceneRecords,    &result.trianglePositions,
                                &result.triangleNormals, &result.vertexTexCoords,
-                               &result.vertexColors,    &result.textureTexels};
+                               &result.vertexColors,    &result.textureTexels,
+                               &result.bvhNodes,        &result.instances};
     for (std::size_t i = 0; i < requirements.size(); ++i)
         *buffers[i] = allocateBuffer(requirements[i], packedBufferSamplers[i]);
 
@@ -95,8 +132,12 @@ bool packScene(const CollectedScene& scene, GLint maxTextureBufferTexels, Packed
     writeMaterials(plan.materials, records + 4 * plan.materialRecordsStart);
     writeDrawables(scene, plan, records + 4 * plan.drawableRecordsStart);
     writeTextureDirectory(plan.textures, records + 4 * plan.textureRecordsStart);
-    writeVertices(scene, plan, result);
+    writeVertices(scene, plan, bottom, result);
     writeTexels(plan.textures, result.textureTexels);
+    writeBottomLevel(plan, bottom, result.bvhNodes);
+    result.topLevelNodesStart = int(scene.drawables.size()) * layout::instanceSlots;
+    result.topLevelNodeCount = int(table.topLevel().nodes.size());
+    writeInstances(table, result.topLevelNodesStart, result.instances);
 
     result.lightCount = int(scene.lights.size());
     result.materialCount = int(plan.materials.materials().size());
@@ -113,7 +154,10 @@ bool packScene(const CollectedScene& scene, GLint maxTextureBufferTexels, Packed
         result.drawableMaterial.push_back(entry.materialIndex);
         result.drawableTexture.push_back(entry.textureIndex);
     }
-    fillStats(scene, plan, result.stats);
+    fillStats(scene, plan, bottom, table, result.stats);
+    result.stats.bvhBuildMilliseconds = buildTime.count();
+    result.bvhTraversalDepth = std::max(0, table.topLevel().depth) + std::max(0, bottom.maxDepth);
+    result.instanceTable = std::move(table);
     result.warnings = plan.warnings;
     packed = result;
     return true;

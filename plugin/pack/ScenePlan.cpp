@@ -39,13 +39,12 @@ ScenePlan planScene(const CollectedScene& scene, TriangleLayout triangleLayout)
     plan.triangleLayout = triangleLayout;
     plan.origin = sceneOrigin(scene);
     std::set<const osg::Texture*> warned;
+    std::vector<bool> textured;
     for (std::size_t d = 0; d < scene.drawables.size(); ++d)
     {
         const CollectedDrawable& drawable = scene.drawables[d];
         DrawablePlan entry;
-        entry.firstTriangle = int(std::min(plan.triangles, std::size_t(INT_MAX)));
         entry.materialIndex = plan.materials.add(drawable);
-        const std::size_t triangles = drawable.triangleCount();
         if (drawable.texture.valid())
         {
             std::string reason;
@@ -60,20 +59,38 @@ ScenePlan planScene(const CollectedScene& scene, TriangleLayout triangleLayout)
                                             reason);
             }
         }
-        if (entry.textureIndex >= 0)
+        textured.push_back(entry.textureIndex >= 0);
+        plan.drawables.push_back(entry);
+    }
+
+    std::vector<int> drawableGeometry;
+    plan.geometries = planGeometries(scene, textured, plan.origin, drawableGeometry);
+    for (GeometryPlan& geometry : plan.geometries)
+    {
+        const std::size_t triangles = geometry.triangleCount;
+        geometry.firstTriangle = int(std::min(plan.triangles, std::size_t(INT_MAX)));
+        if (geometry.textured)
         {
-            entry.texCoordOffset = int(std::min(plan.texCoords, std::size_t(INT_MAX)));
+            geometry.texCoordOffset = int(std::min(plan.texCoords, std::size_t(INT_MAX)));
             plan.texCoords += 3 * triangles;
             plan.texturedTriangles += unsigned(triangles);
         }
-        if (!drawable.colors.empty())
+        if (geometry.colored)
         {
-            entry.colorOffset = int(std::min(plan.colors, std::size_t(INT_MAX)));
+            geometry.colorOffset = int(std::min(plan.colors, std::size_t(INT_MAX)));
             plan.colors += 3 * triangles;
             plan.coloredTriangles += unsigned(triangles);
         }
         plan.triangles += triangles;
-        plan.drawables.push_back(entry);
+    }
+    for (std::size_t d = 0; d < plan.drawables.size(); ++d)
+    {
+        DrawablePlan& entry = plan.drawables[d];
+        entry.geometry = drawableGeometry[d];
+        const GeometryPlan& geometry = plan.geometries[std::size_t(entry.geometry)];
+        entry.firstTriangle = geometry.firstTriangle;
+        entry.texCoordOffset = geometry.texCoordOffset;
+        entry.colorOffset = geometry.colorOffset;
     }
 
     plan.materialRecordsStart = scene.lights.size() * layout::lightSlots;
@@ -86,13 +103,16 @@ ScenePlan planScene(const CollectedScene& scene, TriangleLayout triangleLayout)
     return plan;
 }
 
-const char* const packedBufferSamplers[6] = {
+const char* const packedBufferSamplers[8] = {
     layout::uniform::sceneRecords,    layout::uniform::trianglePositions,
     layout::uniform::triangleNormals, layout::uniform::vertexTexCoords,
-    layout::uniform::vertexColors,    layout::uniform::textureTexels};
+    layout::uniform::vertexColors,    layout::uniform::textureTexels,
+    layout::uniform::bvhNodes,        layout::uniform::instances};
 
 std::vector<TextureBufferRequirement> bufferRequirements(const CollectedScene& scene,
-                                                         const ScenePlan& plan)
+                                                         const ScenePlan& plan,
+                                                         std::size_t bottomLevelNodes,
+                                                         std::size_t topLevelNodes)
 {
     const std::string triangles = std::to_string(plan.triangles) + " triangles";
     return {
@@ -120,6 +140,15 @@ std::vector<TextureBufferRequirement> bufferRequirements(const CollectedScene& s
         {packedBufferSamplers[5],
          "texels of " + std::to_string(plan.textures.images().size()) + " images",
          plan.textures.texelCount(), layout::texelSlotBytes},
+        {packedBufferSamplers[6],
+         std::to_string(bottomLevelNodes) + " bottom-level BVH nodes of " +
+             std::to_string(plan.geometries.size()) + " geometries",
+         bottomLevelNodes * layout::bvhNodeSlots, layout::floatSlotBytes},
+        {packedBufferSamplers[7],
+         std::to_string(scene.drawables.size()) + " instances and " +
+             std::to_string(topLevelNodes) + " top-level BVH nodes",
+         scene.drawables.size() * layout::instanceSlots + topLevelNodes * layout::bvhNodeSlots,
+         layout::floatSlotBytes},
     };
 }
 

@@ -2,6 +2,7 @@
 #define OSGRT_PACK_SCENEPLAN_H
 
 #include "collect/CollectedScene.h"
+#include "pack/GeometryInstancing.h"
 #include "pack/MaterialTable.h"
 #include "pack/TextureBufferLimit.h"
 #include "pack/TextureTable.h"
@@ -15,9 +16,10 @@
 namespace osgrt
 {
 
-/// Where one drawable's records and vertices go.
+/// Where one drawable's records go, and which geometry (triangle range) it instances.
 struct DrawablePlan
 {
+    int geometry = 0;
     int firstTriangle = 0;
     int materialIndex = 0;
     int textureIndex = -1;
@@ -31,6 +33,8 @@ struct ScenePlan
     MaterialTable materials;
     TextureTable textures;
     std::vector<DrawablePlan> drawables;
+    std::vector<GeometryPlan> geometries;
+    /// Stored triangles: one set per geometry, so instances count once.
     std::size_t triangles = 0;
     std::size_t texCoords = 0;
     std::size_t colors = 0;
@@ -51,18 +55,21 @@ struct ScenePlan
 
 /// The sizing pass of packScene: deduplicates materials and textures (one warning in
 /// `ScenePlan::warnings` per texture that cannot be packed, whose drawables then count as
-/// untextured), assigns every drawable its
-/// first triangle and texcoord/colour offsets, places the record blocks and picks the rebasing
-/// origin. Allocates nothing large.
+/// untextured), groups the drawables into geometries (GeometryInstancing.h), assigns every
+/// geometry its first triangle and texcoord/colour offsets (which its drawables' records repeat),
+/// places the record blocks and picks the rebasing origin. Allocates nothing large.
 ScenePlan planScene(const CollectedScene& scene, TriangleLayout triangleLayout);
 
-/// The sampler names of the six buffers, in the order of the table in shaders/scene_layout.glsl
-/// (and of bufferRequirements and PackedScene::buffers()).
-extern const char* const packedBufferSamplers[6];
+/// The sampler names of the eight buffers, in the order of the table in
+/// shaders/scene_layout.glsl (and of bufferRequirements and PackedScene::buffers()).
+extern const char* const packedBufferSamplers[8];
 
-/// Texels (and bytes) each of the six buffers needs, for the GL_MAX_TEXTURE_BUFFER_SIZE check.
+/// Texels (and bytes) each of the eight buffers needs, for the GL_MAX_TEXTURE_BUFFER_SIZE check;
+/// the BVH's two need its node counts.
 std::vector<TextureBufferRequirement> bufferRequirements(const CollectedScene& scene,
-                                                         const ScenePlan& plan);
+                                                         const ScenePlan& plan,
+                                                         std::size_t bottomLevelNodes,
+                                                         std::size_t topLevelNodes);
 
 } // namespace osgrt
 

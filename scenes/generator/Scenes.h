@@ -14,5 +14,6 @@ osg::ref_ptr<osg::Node> makeCurvedMirrorTexturesScene();
 osg::ref_ptr<osg::Node> makeSixteenTexturesScene();
 osg::ref_ptr<osg::Node> makeSeveralLightsScene();
 osg::ref_ptr<osg::Node> makeAnimatedMirrorScene();
+osg::ref_ptr<osg::Node> makeInstancedShapesScene();
 
 } // namespace osgrt::scenes

@@ -26,6 +26,7 @@ int main(int argc, char** argv)
         {"sixteen-textures", osgrt::scenes::makeSixteenTexturesScene},
         {"several-lights", osgrt::scenes::makeSeveralLightsScene},
         {"animated-mirror", osgrt::scenes::makeAnimatedMirrorScene},
+        {"instanced-shapes", osgrt::scenes::makeInstancedShapesScene},
     };
 
     osg::ref_ptr<osgDB::Options> options = new osgDB::Options("WriteImageHint=IncludeData");

@@ -21,7 +21,8 @@ def check(condition, what):
         failures.append(what)
 # The bundled scenes with mirrors (scenes/README.md); lit-quad.osgt has none.
 scenes = {"animated-mirror.osgt", "cornell-box.osgt", "curved-mirror-textures.osgt",
-          "default.osgt", "facing-mirrors.osgt", "several-lights.osgt", "sixteen-textures.osgt"}
+          "default.osgt", "facing-mirrors.osgt", "instanced-shapes.osgt", "several-lights.osgt",
+          "sixteen-textures.osgt"}
 pairs = [(r["scene"], r["method"]) for r in rows]
 methods = {r["method"] for r in rows}
 check({"barycentric", "geometric"} <= methods, "both intersection methods measured: %s" % sorted(methods))

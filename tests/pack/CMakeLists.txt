@@ -21,6 +21,7 @@ set(pack_tests
   images_convert_to_rgba8_or_are_rejected
   pack_stats_count_bytes_per_block
   baldwin_weber_layout_decodes_to_collected_triangles
+  bvh_packed_tree_is_valid
   layout_constants_match_glsl
   shader_sources_embedded_overridable_and_included)
 

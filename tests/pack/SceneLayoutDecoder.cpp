@@ -128,7 +128,7 @@ std::int32_t SceneLayoutDecoder::positionW(int triangle, int vertex) const
     return bits(slotOf(_packed.trianglePositions, 3 * triangle + vertex)[3]);
 }
 
-// Baldwin-Weber layout: slots 4 t .. 4 t + 2 the rows, 4 t + 3 = (int drawable, 0, 0, 0).
+// Baldwin-Weber layout: slots 4 t .. 4 t + 2 the rows, 4 t + 3 = (int drawable, int source, 0, 0).
 DecodedBaldwinWeberTriangle SceneLayoutDecoder::baldwinWeberTriangle(int triangle) const
 {
     DecodedBaldwinWeberTriangle decoded;
@@ -136,7 +136,8 @@ DecodedBaldwinWeberTriangle SceneLayoutDecoder::baldwinWeberTriangle(int triangl
         decoded.row[row] = vec4Of(slotOf(_packed.trianglePositions, 4 * triangle + row));
     const float* last = slotOf(_packed.trianglePositions, 4 * triangle + 3);
     decoded.drawableIndex = bits(last[0]);
-    decoded.padding.set(last[1], last[2], last[3]);
+    decoded.sourceTriangle = bits(last[1]);
+    decoded.padding.set(last[2], last[3]);
     return decoded;
 }
 
@@ -167,6 +168,75 @@ std::array<unsigned char, 4> SceneLayoutDecoder::texel(const DecodedTexture& tex
     const unsigned char* p =
         _packed.textureTexels.image->data() + 4 * (texture.texelOffset + t * texture.width + s);
     return {p[0], p[1], p[2], p[3]};
+}
+
+} // namespace osgrt_test
+
+namespace osgrt_test
+{
+
+namespace
+{
+
+DecodedNode nodeAt(const float* low, const float* high)
+{
+    DecodedNode node;
+    node.boxMin.set(low[0], low[1], low[2]);
+    node.boxMax.set(high[0], high[1], high[2]);
+    node.first = SceneLayoutDecoder::bits(low[3]);
+    node.count = SceneLayoutDecoder::bits(high[3]);
+    return node;
+}
+
+osg::Vec3 rowsTimes(const osg::Vec4 rows[3], const osg::Vec3& p)
+{
+    const osg::Vec4 h(p, 1.0f);
+    return osg::Vec3(rows[0] * h, rows[1] * h, rows[2] * h);
+}
+
+} // namespace
+
+// BVH node: 2 slots, (min.xyz, int first), (max.xyz, int count).
+DecodedNode SceneLayoutDecoder::bottomNode(int index) const
+{
+    return nodeAt(slotOf(_packed.bvhNodes, 2 * index), slotOf(_packed.bvhNodes, 2 * index + 1));
+}
+
+// Top-level node k: slots osgrt_topLevelNodesStart + 2k, + 1 of osgrt_instances.
+DecodedNode SceneLayoutDecoder::topNode(int index) const
+{
+    const int base = _packed.topLevelNodesStart + 2 * index;
+    return nodeAt(slotOf(_packed.instances, base), slotOf(_packed.instances, base + 1));
+}
+
+// Instance: 8 slots per drawable: 3 rows to world, 3 rows back, sphere, (root, geometry).
+DecodedInstance SceneLayoutDecoder::instance(int drawable) const
+{
+    const int base = 8 * drawable;
+    DecodedInstance instance;
+    for (int row = 0; row < 3; ++row)
+    {
+        const float* w = slotOf(_packed.instances, base + row);
+        const float* s = slotOf(_packed.instances, base + 3 + row);
+        instance.toWorld[row].set(w[0], w[1], w[2], w[3]);
+        instance.toStored[row].set(s[0], s[1], s[2], s[3]);
+    }
+    const float* sphere = slotOf(_packed.instances, base + 6);
+    instance.sphere.set(sphere[0], sphere[1], sphere[2], sphere[3]);
+    const float* links = slotOf(_packed.instances, base + 7);
+    instance.rootNode = bits(links[0]);
+    instance.geometry = bits(links[1]);
+    return instance;
+}
+
+osg::Vec3 DecodedInstance::pointToWorld(const osg::Vec3& p) const
+{
+    return rowsTimes(toWorld, p);
+}
+
+osg::Vec3 DecodedInstance::pointToStored(const osg::Vec3& p) const
+{
+    return rowsTimes(toStored, p);
 }
 
 } // namespace osgrt_test

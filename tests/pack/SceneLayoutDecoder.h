@@ -55,8 +55,27 @@ struct DecodedBaldwinWeberTriangle
 {
     osg::Vec4 row[3];
     std::int32_t drawableIndex;
-    /// The three floats after the drawable index (the layout says 0).
-    osg::Vec3 padding;
+    /// The collected index of the triangle within that drawable (before the BVH reordered it).
+    std::int32_t sourceTriangle;
+    /// The two floats after them (the layout says 0).
+    osg::Vec2 padding;
+};
+
+struct DecodedNode
+{
+    osg::Vec3 boxMin, boxMax;
+    std::int32_t first, count;
+};
+
+struct DecodedInstance
+{
+    /// Rows of the 3x4 matrices stored frame -> rebased world and back.
+    osg::Vec4 toWorld[3], toStored[3];
+    osg::Vec4 sphere;
+    std::int32_t rootNode, geometry;
+
+    osg::Vec3 pointToWorld(const osg::Vec3& p) const;
+    osg::Vec3 pointToStored(const osg::Vec3& p) const;
 };
 
 class SceneLayoutDecoder
@@ -77,6 +96,10 @@ public:
     osg::Vec4 normal(int triangle, int vertex) const;
     osg::Vec2 texCoord(const DecodedDrawable& drawable, int triangle, int vertex) const;
     osg::Vec4 color(const DecodedDrawable& drawable, int triangle, int vertex) const;
+    /// Node `index` of osgrt_bvhNodes, and top-level node `index` of osgrt_instances.
+    DecodedNode bottomNode(int index) const;
+    DecodedNode topNode(int index) const;
+    DecodedInstance instance(int drawable) const;
     /// Texel (s, t) of texture `texture`, as stored (RGBA8).
     std::array<unsigned char, 4> texel(const DecodedTexture& texture, int s, int t) const;
 

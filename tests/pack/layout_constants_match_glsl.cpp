@@ -34,6 +34,9 @@ int main()
         {"OSGRT_BALDWIN_WEBER_SLOTS_PER_TRIANGLE", layout::baldwinWeberSlotsPerTriangle},
         {"OSGRT_TRIANGLE_LAYOUT_VERTICES", layout::triangleLayout::vertices},
         {"OSGRT_TRIANGLE_LAYOUT_BALDWIN_WEBER", layout::triangleLayout::baldwinWeberRows},
+        {"OSGRT_BVH_NODE_SLOTS", layout::bvhNodeSlots},
+        {"OSGRT_INSTANCE_SLOTS", layout::instanceSlots},
+        {"OSGRT_BVH_STACK_SIZE", layout::bvhStackSize},
         {"OSGRT_LIGHT_FLAG_EYE_RELATIVE", layout::light::flagEyeRelative},
         {"OSGRT_DRAWABLE_FLAG_LIGHTING", layout::drawable::flagLighting},
         {"OSGRT_DRAWABLE_FLAG_TWO_SIDED", layout::drawable::flagTwoSided},
@@ -71,15 +74,26 @@ int main()
         if (!expected.count(constant.first))
             FAIL(constant.first + " in scene_layout.glsl has no C++ counterpart checked here");
 
-    const char* uniforms[] = {
-        layout::uniform::sceneRecords,         layout::uniform::trianglePositions,
-        layout::uniform::triangleNormals,      layout::uniform::vertexTexCoords,
-        layout::uniform::vertexColors,         layout::uniform::textureTexels,
-        layout::uniform::lightCount,           layout::uniform::materialCount,
-        layout::uniform::drawableCount,        layout::uniform::textureCount,
-        layout::uniform::triangleCount,        layout::uniform::materialRecordsStart,
-        layout::uniform::drawableRecordsStart, layout::uniform::textureRecordsStart,
-        layout::uniform::sceneOrigin,          layout::uniform::triangleLayout};
+    const char* uniforms[] = {layout::uniform::sceneRecords,
+                              layout::uniform::trianglePositions,
+                              layout::uniform::triangleNormals,
+                              layout::uniform::vertexTexCoords,
+                              layout::uniform::vertexColors,
+                              layout::uniform::textureTexels,
+                              layout::uniform::lightCount,
+                              layout::uniform::materialCount,
+                              layout::uniform::drawableCount,
+                              layout::uniform::textureCount,
+                              layout::uniform::triangleCount,
+                              layout::uniform::materialRecordsStart,
+                              layout::uniform::drawableRecordsStart,
+                              layout::uniform::textureRecordsStart,
+                              layout::uniform::sceneOrigin,
+                              layout::uniform::triangleLayout,
+                              layout::uniform::bvhNodes,
+                              layout::uniform::instances,
+                              layout::uniform::topLevelNodesStart,
+                              layout::uniform::topLevelNodeCount};
     for (const char* name : uniforms)
     {
         const std::regex uniform("uniform [a-zA-Z0-9]+ " + std::string(name) + ";");

@@ -1,7 +1,7 @@
 // PackStats counts what was stored and the bytes of every block (slots times 16 for the float
 // blocks, 8 per texcoord, 4 per texel): 96 bytes of geometry per untextured triangle, 120 per
-// textured one, 48 more with vertex colours, 16 more in the Baldwin-Weber layout; and its report
-// prints those figures.
+// textured one, 48 more with vertex colours, 16 more in the Baldwin-Weber layout; 32 per BVH
+// node, 128 per instance record; and its report prints those figures.
 
 #include "CollectTestSupport.h"
 #include "PackTestScene.h"
@@ -49,20 +49,39 @@ int main()
         CHECK_EQ(s.colorBytes, 4u * 48);
         CHECK_EQ(s.texelBytes, 16u * 4);
         CHECK_EQ(s.geometryBytes(), 1704u);
-        CHECK_EQ(s.totalBytes(), 2856u);
+        // BVH: no drawable has more than 4 triangles, so each geometry is one leaf (6 nodes of
+        // 32 bytes); 6 instance records of 128 bytes and 2 * 6 - 1 top-level nodes.
+        CHECK_EQ(s.geometries, 6u);
+        CHECK_EQ(s.instancedDrawables, 0u);
+        CHECK_EQ(s.bytesPerNode, 32u);
+        CHECK_EQ(s.bottomLevelNodes, 6u);
+        CHECK_EQ(s.bottomLevelBytes, 6u * 32);
+        CHECK_EQ(s.bottomLevelDepth, 0);
+        CHECK_EQ(s.topLevelNodes, 11u);
+        CHECK_EQ(s.instanceBytes, 6u * 128 + 11u * 32);
+        CHECK_EQ(s.bvhBytes(), 1312u);
+        CHECK_EQ(s.totalBytes(), 2856u + 1312u);
         CHECK_NEAR(s.geometryBytesPerTriangle(), 1704.0 / 14.0, 1e-12);
-        CHECK_NEAR(s.totalBytesPerTriangle(), 2856.0 / 14.0, 1e-12);
+        CHECK_NEAR(s.totalBytesPerTriangle(), 4168.0 / 14.0, 1e-12);
         // The stats agree with the buffers' own sizes.
         CHECK_EQ(packed.sceneRecords.slotCount * 16,
                  s.lightBytes + s.materialBytes + s.drawableBytes + s.textureDirectoryBytes);
         CHECK_EQ(packed.trianglePositions.slotCount * 16, s.positionBytes);
+        CHECK_EQ(packed.bvhNodes.slotCount * 16, s.bottomLevelBytes);
+        CHECK_EQ(packed.instances.slotCount * 16, s.instanceBytes);
 
         const std::string report = s.report();
         std::cout << report;
         CHECK(report.find("6 drawables, 14 triangles (7 textured, 4 with vertex colours), 2 "
                           "lights") != std::string::npos);
         CHECK(report.find("4 distinct, 2 drawables reuse one") != std::string::npos);
-        CHECK(report.find("total 2856 bytes; per triangle 121.7 bytes of geometry, 204.0 bytes in "
+        CHECK(report.find("6 nodes of 32 bytes over 6 geometries (0 drawables instance one), "
+                          "depth 0") != std::string::npos);
+        // 6 leaves: depth between 3 (balanced) and 5 (a chain).
+        CHECK(s.topLevelDepth >= 3 && s.topLevelDepth <= 5);
+        CHECK(report.find("6 records, 11 top-level nodes, depth " +
+                          std::to_string(s.topLevelDepth)) != std::string::npos);
+        CHECK(report.find("total 4168 bytes; per triangle 121.7 bytes of geometry, 297.7 bytes in "
                           "all") != std::string::npos);
     }
 

@@ -73,7 +73,7 @@ void checkMaterial(const osgrt::CollectedDrawable& expected,
     CHECK_EQ(material.texEnvMode, int(expected.texEnvMode));
 }
 
-void checkDrawablesAndVertices(const osgrt::CollectedScene& scene,
+void checkDrawablesAndVertices(const osgrt::CollectedScene& scene, const osgrt::PackedScene& packed,
                                const SceneLayoutDecoder& decoder, const osg::Vec3d& origin)
 {
     int firstTriangle = 0, texCoords = 0, colors = 0;
@@ -99,11 +99,16 @@ void checkDrawablesAndVertices(const osgrt::CollectedScene& scene,
         for (int t = 0; t < triangles; ++t)
             for (int v = 0; v < 3; ++v)
             {
+                // Within a drawable's range the triangles are in BVH leaf order; the packer
+                // says which collected triangle each stored one is.
                 const int triangle = firstTriangle + t;
-                const std::size_t k = std::size_t(3 * t + v);
+                const std::size_t k =
+                    std::size_t(3 * packed.triangleSource[std::size_t(triangle)] + v);
                 const osg::Vec3d world = expected.positions[k];
                 CHECK(isRoundedRebase(decoder.position(triangle, v), world, origin));
-                CHECK_EQ(decoder.positionW(triangle, v), v == 0 ? int(d) : 0);
+                CHECK_EQ(decoder.positionW(triangle, v),
+                         v == 0 ? int(d)
+                                : (v == 1 ? packed.triangleSource[std::size_t(triangle)] : 0));
                 CHECK_NEAR(decoder.normal(triangle, v), osg::Vec4(toFloat(expected.normals[k]), 0),
                            0.0);
                 if (expected.texture.valid())
@@ -163,7 +168,7 @@ int main()
 
     const SceneLayoutDecoder decoder(packed);
     checkLights(scene, decoder, packed.origin);
-    checkDrawablesAndVertices(scene, decoder, packed.origin);
+    checkDrawablesAndVertices(scene, packed, decoder, packed.origin);
 
     // "crate" and "crate2" share texture 0; "decal" has texture 1, its texels after crate's 12.
     CHECK_EQ(decoder.drawable(2).textureIndex, 0);

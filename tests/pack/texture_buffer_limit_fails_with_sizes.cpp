@@ -24,7 +24,8 @@ int main()
 {
     const osgrt::CollectedScene scene = osgrt_test::makeMixedScene();
     // 14 triangles: 42 slots of positions and of normals; the records are 68 slots, the
-    // texels 12 + 4 = 16: the records buffer is the largest.
+    // texels 12 + 4 = 16; the instances 6 records of 8 slots and 11 top-level nodes of 2: 70,
+    // the largest buffer.
     {
         osgrt::PackedScene packed;
         packed.triangleCount = -7; // must survive a failed packScene
@@ -51,9 +52,18 @@ int main()
     {
         osgrt::PackedScene packed;
         std::string error;
-        CHECK(osgrt::packScene(scene, 68, packed, error));
+        CHECK(!osgrt::packScene(scene, 69, packed, error));
+        CHECK(contains(error, "osgrt_instances (6 instances and 11 top-level BVH nodes) needs 70 "
+                              "texels (1120 bytes) but GL_MAX_TEXTURE_BUFFER_SIZE is 69"));
+        CHECK(error.find("osgrt_sceneRecords") == std::string::npos);
+    }
+    {
+        osgrt::PackedScene packed;
+        std::string error;
+        CHECK(osgrt::packScene(scene, 70, packed, error));
         CHECK(error.empty());
         CHECK_EQ(packed.sceneRecords.slotCount, 68u);
+        CHECK_EQ(packed.instances.slotCount, 70u);
     }
 
     // One 16x16 texture on a single triangle: the texel buffer is the one over the limit.

@@ -104,6 +104,12 @@ foreach(test_and_scene
     NEEDS_FORK LABELS raytrace TIMEOUT 600)
 endforeach()
 
+osgrt_add_test(NAME raytrace_acceleration_structures_agree
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/acceleration_structures_agree.sh"
+          $<TARGET_FILE:osgrt-render> $<TARGET_FILE:osgrt-reference>
+          $<TARGET_FILE:osgrt-compare> "${scenes}"
+  NEEDS_FORK LABELS raytrace TIMEOUT 900)
+
 # Bad input (tests/raytrace/data/: hand-written fixtures) and real sample models.
 add_executable(image_statistics_check image_statistics_check.cpp)
 target_include_directories(image_statistics_check PRIVATE

@@ -18,6 +18,8 @@ check "raytrace option 'mode=nope': mode must be one of fixed-reflective\|fixed-
     "$scene.raytrace" "mode=nope"
 check "raytrace option 'method=fast': method must be one of barycentric\|geometric\|moller-trumbore\|watertight\|baldwin-weber" \
     "$scene.raytrace" "method=fast"
+check "raytrace option 'accel=octree': accel must be one of bvh\|spheres" \
+    "$scene.raytrace" "accel=octree"
 check "reflect=mirror: expected NAME_GLOB:COEF" "$scene.raytrace" "reflect=mirror"
 # The same through the file name.
 check "raytrace option 'depth=x': depth must be an integer" "$scene.depth=x.raytrace"
