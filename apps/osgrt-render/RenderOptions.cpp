@@ -105,6 +105,15 @@ ParseResult parseRenderOptions(int argc, char** argv, RenderOptions& options, st
         {
             if (!value(text) || !parseFrames(text, options, error)) return ParseResult::Invalid;
         }
+        else if (argument == "--frame-time")
+        {
+            if (!value(text)) return ParseResult::Invalid;
+            if (!cli::parseFiniteNumber(text, options.frameTime) || options.frameTime < 0.0)
+            {
+                error = "bad --frame-time '" + text + "': expected seconds >= 0";
+                return ParseResult::Invalid;
+            }
+        }
         else if (argument == "--gl")
         {
             if (!value(text) || !parseGLVersion(text, options, error)) return ParseResult::Invalid;
@@ -129,7 +138,7 @@ std::string renderUsage()
     std::ostringstream text;
     text << "Usage: osgrt-render FILE [-o out.exr] [--png preview.png] [--size WxH]\n"
             "                    [--camera ex,ey,ez,cx,cy,cz,ux,uy,uz | --home] [-O \"options\"]\n"
-            "                    [--frames N] [--gl MAJOR.MINOR] [--strict]\n"
+            "                    [--frames N] [--frame-time S] [--gl MAJOR.MINOR] [--strict]\n"
             "\n"
             "Renders FILE (anything osgDB reads, pseudo-loaders included) offscreen through\n"
             "OSMesa as osgviewer would show it, and writes the float RGBA framebuffer.\n"
@@ -145,6 +154,8 @@ std::string renderUsage()
             "  --frames N    frames to render before reading back, 1.."
          << RenderOptions::maxFrames
          << " (default 1)\n"
+            "  --frame-time S  render frame k (from 0) at simulation time k * S seconds, so\n"
+            "                animations are where they are at (N - 1) * S (default: the clock)\n"
             "  --gl M.m      OpenGL compatibility-profile version to ask OSMesa for (default 4.5)\n"
             "  --strict      exit 8 if OSG detected any OpenGL error (outputs are still written)\n"
             "\n"

@@ -24,6 +24,9 @@ struct RenderOptions
     osg::Vec3d eye, center, up;
     std::string readerOptions; ///< -O: osgDB::ReaderWriter::Options string
     unsigned int frames = 1;
+    /// --frame-time S: frame k (from 0) is rendered at simulation time k * S; negative: the
+    /// viewer's own clock.
+    double frameTime = -1.0;
     std::string glVersion = "4.5";
     bool strict = false;
 };

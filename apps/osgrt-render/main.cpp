@@ -75,7 +75,12 @@ int render(const osgrt::RenderOptions& options)
               << std::endl;
 
     for (unsigned int frame = 0; frame < options.frames; ++frame)
-        viewer.frame();
+    {
+        if (options.frameTime >= 0.0)
+            viewer.frame(frame * options.frameTime);
+        else
+            viewer.frame();
+    }
 
     osg::ref_ptr<osg::Image> image = osgrt::captureFramebuffer(*viewer.getCamera(), error);
     if (!image) return fail(osgrt::RENDER_READBACK_FAILED, "cannot read the frame back: " + error);

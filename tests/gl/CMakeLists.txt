@@ -133,6 +133,9 @@ osgrt_render_failure_test(osgrt_render_rejects_malformed_camera 2
 osgrt_render_failure_test(osgrt_render_rejects_zero_frames 2
   "bad --frames '0': expected a whole number in 1\\.\\.100000"
   "${lit_quad}" --frames 0)
+osgrt_render_failure_test(osgrt_render_rejects_negative_frame_time 2
+  "bad --frame-time '-1': expected seconds >= 0"
+  "${lit_quad}" --frame-time -1)
 osgrt_render_failure_test(osgrt_render_reports_unavailable_gl_version 5
   "cannot create the offscreen OpenGL context: .*OpenGL 9\\.9 compatibility-profile"
   "${lit_quad}" --gl 9.9)

@@ -91,6 +91,15 @@ ReferenceParse parseReferenceOptions(int argc, char** argv, ReferenceOptions& op
             if (!value(text) || !parseDepth(text, options.maxDepth, error))
                 return ReferenceParse::Invalid;
         }
+        else if (argument == "--time")
+        {
+            if (!value(text) || !cli::parseFiniteNumber(text, options.animationTime) ||
+                options.animationTime < 0.0)
+            {
+                if (error.empty()) error = "bad --time '" + text + "': expected seconds >= 0";
+                return ReferenceParse::Invalid;
+            }
+        }
         else if (!cli::takeSceneArgument(argument, options.sceneFile, error))
         {
             return ReferenceParse::Invalid;
@@ -114,7 +123,7 @@ std::string referenceUsage()
             "                       [--camera ex,ey,ez,cx,cy,cz,ux,uy,uz | --home] [--depth N]\n"
             "                       [--mask mask.exr] [--first-hit hit.exr]\n"
             "                       [--reflection refl.exr] [--reflection-first-hit rhit.exr]\n"
-            "                       [-O \"options\"]\n"
+            "                       [-O \"options\"] [--time T]\n"
             "\n"
             "Ray traces FILE (anything osgDB reads, pseudo-loaders included, but not the\n"
             ".raytrace wrapper: give the model itself) on the CPU in double precision with the\n"
@@ -135,6 +144,8 @@ std::string referenceUsage()
             "                    none, or no reflection ray)\n"
             "  -O OPTIONS        osgDB::Options string for loading; its reflect=GLOB:COEF\n"
             "                    tokens mark nodes reflective as the plugin's would\n"
+            "  --time T          run the scene's update callbacks at simulation times 0 and T\n"
+            "                    first (animations), as osgrt-render --frame-time shows them\n"
             "\n"
             "Exit status: 0 ok, 2 bad command line, 3 scene not readable, 7 writing failed.\n";
     return text.str();

@@ -25,6 +25,10 @@ struct ReferenceOptions
     std::string readerOptions; ///< -O: osgDB options, also read for reflect= rules
     CameraRequest camera;
     int maxDepth = 5;
+    /// --time T: the scene's update callbacks run at simulation times 0 and T before collecting
+    /// (negative: not at all), the state osgrt-render shows after --frames N --frame-time S for
+    /// T = (N - 1) S: an osg::AnimationPathCallback counts its time from its first update.
+    double animationTime = -1.0;
 };
 
 enum class ReferenceParse

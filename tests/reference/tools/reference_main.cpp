@@ -13,6 +13,9 @@
 #include <osgDB/FileNameUtils>
 #include <osgDB/Options>
 #include <osgDB/ReadFile>
+#include <osgUtil/UpdateVisitor>
+
+#include <osg/FrameStamp>
 
 #include <chrono>
 #include <iostream>
@@ -53,6 +56,21 @@ int run(const osgrt::reference::ReferenceOptions& options)
     osg::ref_ptr<osgDB::Options> readerOptions = new osgDB::Options(options.readerOptions);
     osg::ref_ptr<osg::Node> scene = osgDB::readRefNodeFile(options.sceneFile, readerOptions.get());
     if (!scene) return fail(EXIT_SCENE, "cannot read a scene from '" + options.sceneFile + "'");
+
+    if (options.animationTime >= 0.0)
+    {
+        // Two update traversals, as the viewer's first frame and the frame at T would run.
+        for (double time : {0.0, options.animationTime})
+        {
+            osg::ref_ptr<osg::FrameStamp> stamp = new osg::FrameStamp;
+            stamp->setReferenceTime(time);
+            stamp->setSimulationTime(time);
+            osgUtil::UpdateVisitor update;
+            update.setFrameStamp(stamp.get());
+            update.setTraversalNumber(stamp->getFrameNumber());
+            scene->accept(update);
+        }
+    }
 
     ViewerCamera camera;
     if (!ViewerCamera::create(*scene, options.camera, camera, error))
