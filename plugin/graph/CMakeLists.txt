@@ -4,6 +4,7 @@ add_library(osgrt_graph STATIC
   ContextProbe.cpp
   ContextSupportCallback.cpp
   DrawableInstance.cpp
+  InstanceMotionCallback.cpp
   ModelBoundCallback.cpp
   RayEpsilon.cpp
   RaytraceControls.cpp

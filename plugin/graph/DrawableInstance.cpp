@@ -7,6 +7,28 @@
 namespace osgrt
 {
 
+namespace
+{
+
+osg::Matrixd rebasedModelMatrix(const osg::Matrixd& worldMatrix, const osg::Vec3d& origin)
+{
+    return worldMatrix * osg::Matrixd::translate(-origin);
+}
+
+osg::Matrixd rebasedNormalMatrix(const osg::Matrixd& worldMatrix)
+{
+    osg::Matrixd normalMatrix = osg::Matrixd::inverse(worldMatrix);
+    // GLSL `N * n` computes n * X for an OSG matrix X (row vectors), and normals transform by
+    // the inverse transpose: X = transpose(inverse(M)); translation does not apply to them.
+    normalMatrix.transpose(osg::Matrixd(normalMatrix));
+    normalMatrix.setTrans(0.0, 0.0, 0.0);
+    for (int i = 0; i < 3; ++i)
+        normalMatrix(i, 3) = 0.0;
+    return normalMatrix;
+}
+
+} // namespace
+
 osg::ref_ptr<osg::MatrixTransform> createDrawableInstance(const CollectedDrawable& drawable,
                                                           int packedIndex, const osg::Vec3d& origin)
 {
@@ -16,23 +38,34 @@ osg::ref_ptr<osg::MatrixTransform> createDrawableInstance(const CollectedDrawabl
     // shares it as a second parent, which draws it again but does not modify it.
     instance->addChild(const_cast<osg::Drawable*>(drawable.drawable.get()));
 
-    const osg::Matrixd rebased = drawable.worldMatrix * osg::Matrixd::translate(-origin);
-    osg::Matrixd normalMatrix = osg::Matrixd::inverse(drawable.worldMatrix);
-    // GLSL `N * n` computes n * X for an OSG matrix X (row vectors), and normals transform by
-    // the inverse transpose: X = transpose(inverse(M)); translation does not apply to them.
-    normalMatrix.transpose(osg::Matrixd(normalMatrix));
-    normalMatrix.setTrans(0.0, 0.0, 0.0);
-    for (int i = 0; i < 3; ++i)
-        normalMatrix(i, 3) = 0.0;
-
     osg::StateSet* state = instance->getOrCreateStateSet();
     state->addUniform(
         new osg::Uniform(uniformName::reflectionCoefficient, drawable.reflectionCoefficient));
     state->addUniform(new osg::Uniform(uniformName::drawableIndex, packedIndex));
-    state->addUniform(new osg::Uniform(uniformName::rebasedModelMatrix, osg::Matrixf(rebased)));
     state->addUniform(
-        new osg::Uniform(uniformName::rebasedNormalMatrix, osg::Matrixf(normalMatrix)));
+        new osg::Uniform(uniformName::rebasedModelMatrix,
+                         osg::Matrixf(rebasedModelMatrix(drawable.worldMatrix, origin))));
+    state->addUniform(new osg::Uniform(uniformName::rebasedNormalMatrix,
+                                       osg::Matrixf(rebasedNormalMatrix(drawable.worldMatrix))));
+    if (drawable.movable)
+    {
+        // placeDrawableInstance changes them in the update traversal.
+        state->getUniform(uniformName::rebasedModelMatrix)->setDataVariance(osg::Object::DYNAMIC);
+        state->getUniform(uniformName::rebasedNormalMatrix)->setDataVariance(osg::Object::DYNAMIC);
+    }
     return instance;
+}
+
+void placeDrawableInstance(osg::MatrixTransform& instance, const osg::Matrixd& worldMatrix,
+                           const osg::Vec3d& origin)
+{
+    instance.setMatrix(worldMatrix);
+    osg::StateSet* state = instance.getStateSet();
+    if (!state) return;
+    if (osg::Uniform* model = state->getUniform(uniformName::rebasedModelMatrix))
+        model->set(osg::Matrixf(rebasedModelMatrix(worldMatrix, origin)));
+    if (osg::Uniform* normal = state->getUniform(uniformName::rebasedNormalMatrix))
+        normal->set(osg::Matrixf(rebasedNormalMatrix(worldMatrix)));
 }
 
 } // namespace osgrt

@@ -19,6 +19,11 @@ osg::ref_ptr<osg::MatrixTransform> createDrawableInstance(const CollectedDrawabl
                                                           int packedIndex,
                                                           const osg::Vec3d& origin);
 
+/// Moves an instance createDrawableInstance made to a new world matrix: its MatrixTransform and
+/// its rebased model and normal matrix uniforms.
+void placeDrawableInstance(osg::MatrixTransform& instance, const osg::Matrixd& worldMatrix,
+                           const osg::Vec3d& origin);
+
 } // namespace osgrt
 
 #endif

@@ -3,6 +3,7 @@
 #include "graph/BackgroundColorCallback.h"
 #include "graph/ContextSupportCallback.h"
 #include "graph/DrawableInstance.h"
+#include "graph/InstanceMotionCallback.h"
 #include "graph/ModelBoundCallback.h"
 #include "graph/RayEpsilon.h"
 #include "graph/ShaderUniformNames.h"
@@ -67,6 +68,7 @@ RaytraceGraph buildRaytraceGraph(osg::Node& model, const CollectedScene& collect
     reflective->setName("raytrace pass 2: reflective instances");
     osg::ref_ptr<osg::Group> nonReflective = new osg::Group;
     nonReflective->setName("raytrace pass 2: non-reflective instances (all-object modes)");
+    std::vector<osg::ref_ptr<osg::MatrixTransform>> instances;
     for (std::size_t i = 0; i < collected.drawables.size(); ++i)
     {
         const CollectedDrawable& drawable = collected.drawables[i];
@@ -74,6 +76,7 @@ RaytraceGraph buildRaytraceGraph(osg::Node& model, const CollectedScene& collect
             createDrawableInstance(drawable, int(i), packed.origin);
         (drawable.reflectionCoefficient > 0.0f ? reflective : nonReflective)
             ->addChild(instance.get());
+        instances.push_back(instance);
     }
 
     osg::ref_ptr<osg::Group> secondPass = new osg::Group;
@@ -107,6 +110,8 @@ RaytraceGraph buildRaytraceGraph(osg::Node& model, const CollectedScene& collect
     graph.root->addChild(secondPass.get());
     graph.root->setCullCallback(new BackgroundColorCallback(background.get()));
     graph.root->setComputeBoundingSphereCallback(new ModelBoundCallback(firstPass.get()));
+    if (hasMovableDrawables(collected))
+        graph.root->setUpdateCallback(new InstanceMotionCallback(collected, packed, instances));
     return graph;
 }
 

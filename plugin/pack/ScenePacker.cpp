@@ -37,6 +37,12 @@ PackedBuffer allocateBuffer(const TextureBufferRequirement& requirement, const c
     std::memset(buffer.image->data(), 0, buffer.image->getTotalSizeInBytes());
 
     osg::ref_ptr<osg::VertexBufferObject> bufferObject = new osg::VertexBufferObject;
+    // Uploads bind the buffer to its target behind osg::State's back. On GL_ARRAY_BUFFER (the
+    // VertexBufferObject default) a re-upload between frames leaves it bound where State believes
+    // none is, and the next client-side vertex arrays (a display list compiled after it) are read
+    // as offsets into this buffer. GL_TEXTURE_BUFFER is the binding a buffer texture's storage
+    // belongs to, and nothing else in OSG uses it.
+    bufferObject->setTarget(GL_TEXTURE_BUFFER);
     // The instances buffer is rewritten when transforms move; the others never change.
     const bool dynamic = std::string(sampler) == layout::uniform::instances;
     bufferObject->setUsage(dynamic ? GL_DYNAMIC_DRAW_ARB : GL_STATIC_DRAW_ARB);

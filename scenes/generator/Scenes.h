@@ -15,5 +15,6 @@ osg::ref_ptr<osg::Node> makeSixteenTexturesScene();
 osg::ref_ptr<osg::Node> makeSeveralLightsScene();
 osg::ref_ptr<osg::Node> makeAnimatedMirrorScene();
 osg::ref_ptr<osg::Node> makeInstancedShapesScene();
+osg::ref_ptr<osg::Node> makeAnimatedShapesScene();
 
 } // namespace osgrt::scenes

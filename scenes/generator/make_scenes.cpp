@@ -27,6 +27,7 @@ int main(int argc, char** argv)
         {"several-lights", osgrt::scenes::makeSeveralLightsScene},
         {"animated-mirror", osgrt::scenes::makeAnimatedMirrorScene},
         {"instanced-shapes", osgrt::scenes::makeInstancedShapesScene},
+        {"animated-shapes", osgrt::scenes::makeAnimatedShapesScene},
     };
 
     osg::ref_ptr<osgDB::Options> options = new osgDB::Options("WriteImageHint=IncludeData");

@@ -20,9 +20,9 @@ def check(condition, what):
     if not condition:
         failures.append(what)
 # The bundled scenes with mirrors (scenes/README.md); lit-quad.osgt has none.
-scenes = {"animated-mirror.osgt", "cornell-box.osgt", "curved-mirror-textures.osgt",
-          "default.osgt", "facing-mirrors.osgt", "instanced-shapes.osgt", "several-lights.osgt",
-          "sixteen-textures.osgt"}
+scenes = {"animated-mirror.osgt", "animated-shapes.osgt", "cornell-box.osgt",
+          "curved-mirror-textures.osgt", "default.osgt", "facing-mirrors.osgt",
+          "instanced-shapes.osgt", "several-lights.osgt", "sixteen-textures.osgt"}
 pairs = [(r["scene"], r["method"]) for r in rows]
 methods = {r["method"] for r in rows}
 check({"barycentric", "geometric"} <= methods, "both intersection methods measured: %s" % sorted(methods))

@@ -110,6 +110,13 @@ osgrt_add_test(NAME raytrace_acceleration_structures_agree
           $<TARGET_FILE:osgrt-compare> "${scenes}"
   NEEDS_FORK LABELS raytrace TIMEOUT 900)
 
+osgrt_add_test(NAME raytrace_animated_transforms_move_in_reflections
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/animated_transforms_move_in_reflections.sh"
+          $<TARGET_FILE:osgrt-render> $<TARGET_FILE:osgrt-reference>
+          $<TARGET_FILE:osgrt-compare> $<TARGET_FILE:masked_difference_check>
+          "${scenes}/animated-shapes.osgt"
+  NEEDS_FORK LABELS raytrace TIMEOUT 600)
+
 # Bad input (tests/raytrace/data/: hand-written fixtures) and real sample models.
 add_executable(image_statistics_check image_statistics_check.cpp)
 target_include_directories(image_statistics_check PRIVATE
