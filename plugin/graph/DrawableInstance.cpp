@@ -49,7 +49,9 @@ osg::ref_ptr<osg::MatrixTransform> createDrawableInstance(const CollectedDrawabl
                                        osg::Matrixf(rebasedNormalMatrix(drawable.worldMatrix))));
     if (drawable.movable)
     {
-        // placeDrawableInstance changes them in the update traversal.
+        // placeDrawableInstance changes them in the update traversal: a multithreaded viewer
+        // must let the draw of the previous frame finish with this StateSet first.
+        state->setDataVariance(osg::Object::DYNAMIC);
         state->getUniform(uniformName::rebasedModelMatrix)->setDataVariance(osg::Object::DYNAMIC);
         state->getUniform(uniformName::rebasedNormalMatrix)->setDataVariance(osg::Object::DYNAMIC);
     }
