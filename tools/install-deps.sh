@@ -12,7 +12,7 @@ PACKAGES="
   libgl-dev libgl1-mesa-dev libx11-dev libxext-dev libxrandr-dev libxinerama-dev
   zlib1g-dev libpng-dev libjpeg-dev libfreetype-dev libopenexr-dev libimath-dev
 
-  libosmesa6-dev libegl-dev
+  libosmesa6-dev libegl-dev libgmp-dev
   xvfb xauth xdotool clang-format
   clang libclang-rt-14-dev llvm libembree-dev python3-matplotlib python3-numpy
   libopenscenegraph-dev openscenegraph

@@ -1,0 +1,51 @@
+# The intersection stability suite: the GLSL ray/triangle methods run on the GPU path (an
+# OSMesa compute context) against an exact rational reference (GMP), family by family.
+
+find_path(OSGRT_GMPXX_INCLUDE_DIR gmpxx.h)
+find_library(OSGRT_GMPXX_LIBRARY NAMES gmpxx)
+find_library(OSGRT_GMP_LIBRARY NAMES gmp)
+if(NOT OSGRT_GMPXX_INCLUDE_DIR OR NOT OSGRT_GMPXX_LIBRARY OR NOT OSGRT_GMP_LIBRARY)
+  message(FATAL_ERROR "GMP's C++ interface not found (Debian: apt-get install libgmp-dev); the intersection suite's exact reference needs it")
+endif()
+
+add_library(osgrt_intersection_stability STATIC
+  CaseFamilies.cpp
+  ComputeRunner.cpp
+  ExactReference.cpp
+  FamilyEvaluation.cpp
+  IntersectionKernel.cpp
+  IntersectionMethods.cpp
+  SelfIntersection.cpp
+  StabilityCase.cpp
+  StabilityReport.cpp)
+target_include_directories(osgrt_intersection_stability PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(osgrt_intersection_stability SYSTEM PRIVATE "${OSGRT_GMPXX_INCLUDE_DIR}")
+# osgRaytrace::headless first: it must bring libOSMesa before OSG (headless/CMakeLists.txt).
+target_link_libraries(osgrt_intersection_stability PUBLIC
+  osgRaytrace::headless osgRaytrace::shadersource
+  PRIVATE "${OSGRT_GMPXX_LIBRARY}" "${OSGRT_GMP_LIBRARY}")
+
+add_executable(osgrt-stability main.cpp)
+target_link_libraries(osgrt-stability PRIVATE osgrt_intersection_stability)
+
+# Regenerates the committed table: cmake --build build --target intersection-stability-table
+add_custom_target(intersection-stability-table
+  COMMAND osgrt-stability --markdown "${PROJECT_SOURCE_DIR}/docs/intersection-stability.md"
+  DEPENDS osgrt-stability
+  COMMENT "Writing docs/intersection-stability.md"
+  VERBATIM)
+
+# One test per family (osgrt-stability --list names them).
+set(stability_families
+  shared_edges_vertices degenerate grazing far_from_origin tiny_huge back_faces self_intersection)
+foreach(family IN LISTS stability_families)
+  osgrt_add_test(NAME intersection.${family}
+    COMMAND osgrt-stability --family ${family}
+    LABELS intersection gl TIMEOUT 600)
+endforeach()
+
+osgrt_add_test(NAME intersection.stability_table_matches_committed
+  COMMAND osgrt-stability
+    --markdown "${CMAKE_CURRENT_BINARY_DIR}/intersection-stability.md"
+    --compare "${PROJECT_SOURCE_DIR}/docs/intersection-stability.md"
+  LABELS intersection gl TIMEOUT 900)

@@ -1,0 +1,46 @@
+#include "IntersectionMethods.h"
+
+#include <osg/Vec4f>
+
+namespace osgrt::stability
+{
+
+const std::vector<IntersectionMethod>& intersectionMethods()
+{
+    static const std::vector<IntersectionMethod> methods = {
+        {"barycentric", "intersectBarycentric", false, false},
+        {"geometric", "intersectGeometric", false, false},
+    };
+    return methods;
+}
+
+std::string methodCall(const IntersectionMethod& method, const std::string& origin,
+                       const std::string& direction, const std::string& triangle,
+                       const std::string& tMax)
+{
+    const std::string geometry =
+        method.takesTransformRows
+            ? triangle + ".row0, " + triangle + ".row1, " + triangle + ".row2"
+            : triangle + ".a.xyz, " + triangle + ".b.xyz, " + triangle + ".c.xyz";
+    return method.function + "(" + origin + ", " + direction + ", " + geometry + ", " + tMax +
+           ", t, st)";
+}
+
+void appendTriangle(const osg::Vec3f& a, const osg::Vec3f& b, const osg::Vec3f& c,
+                    std::vector<float>& out)
+{
+    const osg::Vec4f rows[3];
+    for (const osg::Vec3f& v : {a, b, c})
+        out.insert(out.end(), {v.x(), v.y(), v.z(), 0.0f});
+    for (const osg::Vec4f& row : rows)
+        out.insert(out.end(), {row.x(), row.y(), row.z(), row.w()});
+    out.insert(out.end(), {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f});
+}
+
+std::string kernelDeclarations()
+{
+    return "struct StabilityTriangle { vec4 a; vec4 b; vec4 c; vec4 row0; vec4 row1; vec4 row2; "
+           "vec4 spare0; vec4 spare1; };\n";
+}
+
+} // namespace osgrt::stability
