@@ -22,7 +22,7 @@ target_include_directories(osgrt_intersection_stability PUBLIC "${CMAKE_CURRENT_
 target_include_directories(osgrt_intersection_stability SYSTEM PRIVATE "${OSGRT_GMPXX_INCLUDE_DIR}")
 # osgRaytrace::headless first: it must bring libOSMesa before OSG (headless/CMakeLists.txt).
 target_link_libraries(osgrt_intersection_stability PUBLIC
-  osgRaytrace::headless osgRaytrace::shadersource
+  osgRaytrace::headless osgRaytrace::shadersource osgRaytrace::pack
   PRIVATE "${OSGRT_GMPXX_LIBRARY}" "${OSGRT_GMP_LIBRARY}")
 
 add_executable(osgrt-stability main.cpp)

@@ -419,6 +419,7 @@ void farFromOrigin(CaseFamily& family)
                                                 ", minus the scene centre in double (packer)"
                                           : "the base cases at " + e + " in raw float coordinates");
             set.precisionLimited = !rebase && exponent >= 4;
+            set.rendererFrame = rebase;
             // The same seed for every offset: the same local geometry.
             addBaseCases(set, place, 404);
             family.sets.push_back(set);

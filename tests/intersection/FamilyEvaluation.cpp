@@ -98,7 +98,7 @@ void checkGuarantees(const IntersectionMethod& method, const CaseSet& set,
     if (counts.nonFinite > 0)
         failures.push_back(where + std::to_string(counts.nonFinite) +
                            " hits with a NaN or infinite t or weight");
-    if (method.guaranteesWatertightness && counts.watertightMisses > 0)
+    if (method.guaranteesWatertightness && set.rendererFrame && counts.watertightMisses > 0)
         failures.push_back(where + std::to_string(counts.watertightMisses) +
                            " rays through an edge or vertex hit none of its triangles");
     if (!set.precisionLimited && counts.clearErrors > 0)

@@ -65,7 +65,9 @@ MethodCounts countResults(const CaseSet& set, const ExactAnswers& exact,
                           const std::vector<GpuResult>& gpu);
 
 /// The project's guarantees for one method on one set; each violated one is appended to
-/// `failures` as a sentence.
+/// `failures` as a sentence. Every method: no NaN or infinity on a reported hit; no wrong
+/// answer on a clear case unless the set is precision-limited. A watertight method: no
+/// watertight miss in the renderer's frame.
 void checkGuarantees(const IntersectionMethod& method, const CaseSet& set,
                      const MethodCounts& counts, std::vector<std::string>& failures);
 

@@ -1,5 +1,7 @@
 #include "IntersectionMethods.h"
 
+#include <pack/BaldwinWeberTransform.h>
+
 #include <osg/Vec4f>
 
 namespace osgrt::stability
@@ -10,6 +12,9 @@ const std::vector<IntersectionMethod>& intersectionMethods()
     static const std::vector<IntersectionMethod> methods = {
         {"barycentric", "intersectBarycentric", false, false},
         {"geometric", "intersectGeometric", false, false},
+        {"moller-trumbore", "intersectMollerTrumbore", false, false},
+        {"watertight", "intersectWatertight", false, true},
+        {"baldwin-weber", "intersectBaldwinWeber", true, false},
     };
     return methods;
 }
@@ -29,10 +34,11 @@ std::string methodCall(const IntersectionMethod& method, const std::string& orig
 void appendTriangle(const osg::Vec3f& a, const osg::Vec3f& b, const osg::Vec3f& c,
                     std::vector<float>& out)
 {
-    const osg::Vec4f rows[3];
+    // From the float vertices every other method gets, widened: all methods see one triangle.
+    const BaldwinWeberRows rows = baldwinWeberRows(osg::Vec3d(a), osg::Vec3d(b), osg::Vec3d(c));
     for (const osg::Vec3f& v : {a, b, c})
         out.insert(out.end(), {v.x(), v.y(), v.z(), 0.0f});
-    for (const osg::Vec4f& row : rows)
+    for (const osg::Vec4f& row : rows.row)
         out.insert(out.end(), {row.x(), row.y(), row.z(), row.w()});
     out.insert(out.end(), {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f});
 }

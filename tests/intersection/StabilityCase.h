@@ -43,6 +43,9 @@ struct CaseSet
     /// triangle of a few ulps): float arithmetic cannot get even clear cases right there, which
     /// is why the renderer rebases to the scene centre.
     bool precisionLimited = false;
+    /// Coordinates as the renderer has them (near the origin, or rebased to the scene centre);
+    /// false for raw coordinates far from the origin, which the renderer never uses.
+    bool rendererFrame = true;
 
     /// Starts a new ray; cases added next belong to it.
     void beginRay(bool watertight);
