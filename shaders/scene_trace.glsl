@@ -2,6 +2,7 @@
 // docs/shading-model.md §5 (trace, reflect, self-intersection offset).
 #include "intersection.glsl"
 #include "lighting.glsl"
+#include "ray_offset.glsl"
 #include "scene_layout.glsl"
 
 /// Bounce limit (docs/shading-model.md §5 maxDepth; 0 = no reflections). At most
@@ -146,8 +147,11 @@ SurfacePoint surfaceAtHit(RayHit hit, vec3 origin, vec3 direction, out vec3 geom
     return point;
 }
 
-/// §5.1: the reflected direction off a point, and §5.2's offset origin. shadingNormal and
+/// §5.1: the reflected direction off a point, and the §5.2 offset origin. shadingNormal and
 /// geometricNormal are as stored (not turned); frontFacing is GL's decision for the point.
+/// The origin moves by offsetRayOrigin (ray_offset.glsl), which scales with the point's own
+/// float precision: a fixed epsilon from the world's largest coordinate skips near hits in
+/// rebased scenes far from the origin (tests/intersection, self_intersection).
 void reflectRay(vec3 position, vec3 direction, vec3 shadingNormal, vec3 geometricNormal,
                 bool frontFacing, out vec3 newOrigin, out vec3 newDirection)
 {
@@ -157,7 +161,7 @@ void reflectRay(vec3 position, vec3 direction, vec3 shadingNormal, vec3 geometri
     // Grazing incidence on a curved mirror: the shading normal tilts past the plane.
     if (dot(newDirection, facingNormal) <= 0.0) newDirection = reflect(direction, facingNormal);
     newDirection = normalize(newDirection);
-    newOrigin = position + osgrt_rayEpsilon * facingNormal;
+    newOrigin = offsetRayOrigin(position, facingNormal);
 }
 
 /// trace(ray, 1) of §5, iteratively. The recursion
