@@ -3,8 +3,10 @@
 // Used for rasterized fragments (pass 2) and for points that reflection rays reach.
 #include "scene_layout.glsl"
 
-// Set by osgUtil::SceneView for every program (its default uniforms).
-uniform mat4 osg_ViewMatrixInverse;
+/// Eye space to the rebased world frame, composed in double on the CPU every frame
+/// (graph/RebasedViewCallback). Not OSG's float osg_ViewMatrixInverse minus osgrt_sceneOrigin:
+/// far from the origin that difference of two large floats loses the eye's position.
+uniform mat4 osgrt_rebasedInverseViewMatrix;
 
 /// One point to shade: what §3 interpolates, in the rebased world frame.
 struct SurfacePoint
@@ -20,16 +22,16 @@ struct SurfacePoint
     vec2 texCoord;
 };
 
-/// The eye in the rebased frame (float: exact enough unless the camera is far from the origin).
+/// The eye in the rebased frame.
 vec3 osgrt_eyePosition()
 {
-    return osg_ViewMatrixInverse[3].xyz - osgrt_sceneOrigin;
+    return osgrt_rebasedInverseViewMatrix[3].xyz;
 }
 
 /// An eye-space direction in world space (the view matrix is rigid, §2).
 vec3 osgrt_eyeToWorldDirection(vec3 direction)
 {
-    return mat3(osg_ViewMatrixInverse) * direction;
+    return mat3(osgrt_rebasedInverseViewMatrix) * direction;
 }
 
 /// §2: eye-relative lights (the headlight, ABSOLUTE_RF) are placed with the inverse view.
@@ -38,8 +40,7 @@ vec4 osgrt_worldLightPosition(SceneLight light)
     if (!light.eyeRelative) return light.position;
     if (light.position.w == 0.0)
         return vec4(normalize(osgrt_eyeToWorldDirection(light.position.xyz)), 0.0);
-    vec4 world = osg_ViewMatrixInverse * vec4(light.position.xyz, 1.0);
-    return vec4(world.xyz - osgrt_sceneOrigin, 1.0);
+    return vec4((osgrt_rebasedInverseViewMatrix * vec4(light.position.xyz, 1.0)).xyz, 1.0);
 }
 
 vec3 osgrt_worldSpotDirection(SceneLight light)

@@ -9,7 +9,8 @@ add_library(osgrt_graph STATIC
   RayEpsilon.cpp
   RaytraceControls.cpp
   RaytraceGraph.cpp
-  RaytraceProgram.cpp)
+  RaytraceProgram.cpp
+  RebasedViewCallback.cpp)
 add_library(osgRaytrace::graph ALIAS osgrt_graph)
 
 target_include_directories(osgrt_graph PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")

@@ -6,6 +6,7 @@
 #include "graph/InstanceMotionCallback.h"
 #include "graph/ModelBoundCallback.h"
 #include "graph/RayEpsilon.h"
+#include "graph/RebasedViewCallback.h"
 #include "graph/ShaderUniformNames.h"
 #include "pack/PackedSceneBinding.h"
 
@@ -103,12 +104,17 @@ RaytraceGraph buildRaytraceGraph(osg::Node& model, const CollectedScene& collect
         new osg::Uniform(uniformName::backgroundColor, defaultClearColor);
     background->setDataVariance(osg::Object::DYNAMIC);
     state->addUniform(background.get());
+    osg::ref_ptr<osg::Uniform> rebasedInverseView =
+        new osg::Uniform(uniformName::rebasedInverseViewMatrix, osg::Matrixf());
+    rebasedInverseView->setDataVariance(osg::Object::DYNAMIC);
+    state->addUniform(rebasedInverseView.get());
 
     graph.root = new osg::Group;
     graph.root->setName("raytrace root");
     graph.root->addChild(firstPass.get());
     graph.root->addChild(secondPass.get());
     graph.root->setCullCallback(new BackgroundColorCallback(background.get()));
+    graph.root->addCullCallback(new RebasedViewCallback(rebasedInverseView.get(), packed.origin));
     graph.root->setComputeBoundingSphereCallback(new ModelBoundCallback(firstPass.get()));
     if (hasMovableDrawables(collected))
     {

@@ -21,6 +21,8 @@ constexpr const char* debugOutput = "osgrt_debugOutput";
 constexpr const char* rayEpsilon = "osgrt_rayEpsilon";
 /// vec4: the colour of a ray that hits nothing (the camera's clear colour).
 constexpr const char* backgroundColor = "osgrt_backgroundColor";
+/// mat4: eye space to the rebased world, composed in double per cull (RebasedViewCallback).
+constexpr const char* rebasedInverseViewMatrix = "osgrt_rebasedInverseViewMatrix";
 
 // Per drawable instance.
 /// float: k, the drawable's ReflectionCoefficient (pass 2 writes it as alpha).
