@@ -75,7 +75,8 @@ foreach(test
     mirrors_show_pass_two_without_depth_fighting
     intersection_methods_agree
     fixed_lighting_blends_reflection_over_pass_one
-    shader_lighting_matches_reference)
+    shader_lighting_matches_reference
+    far_from_origin_renders_like_origin)
   osgrt_add_test(NAME raytrace_${test}
     COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/${test}.sh"
             $<TARGET_FILE:osgrt-render> $<TARGET_FILE:osgrt-reference>
