@@ -49,3 +49,14 @@ osgrt_add_test(NAME intersection.stability_table_matches_committed
     --markdown "${CMAKE_CURRENT_BINARY_DIR}/intersection-stability.md"
     --compare "${PROJECT_SOURCE_DIR}/docs/intersection-stability.md"
   LABELS intersection gl TIMEOUT 900)
+
+# The exact reference itself, on cases with known answers (CPU only).
+add_executable(intersection_exact_reference_decides_edges_exactly
+  exact_reference_decides_edges_exactly.cpp)
+target_include_directories(intersection_exact_reference_decides_edges_exactly PRIVATE
+  "${PROJECT_SOURCE_DIR}/tests/collect")
+target_link_libraries(intersection_exact_reference_decides_edges_exactly PRIVATE
+  osgrt_intersection_stability)
+osgrt_add_test(NAME intersection.exact_reference_decides_edges_exactly
+  COMMAND intersection_exact_reference_decides_edges_exactly
+  LABELS intersection)
