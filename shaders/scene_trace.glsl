@@ -16,8 +16,6 @@ uniform int osgrt_intersectionMethod;
 /// 0: the two-level BVH (bvh_traverse.glsl), 1: every drawable whose bounding sphere the ray can
 /// reach, all its triangles (switchable at run time).
 uniform int osgrt_accelerationStructure;
-/// §5.2: epsilon = 2^-16 * the largest |coordinate| of the scene, computed on the CPU.
-uniform float osgrt_rayEpsilon;
 /// What a ray that hits nothing returns: the camera's clear colour.
 uniform vec4 osgrt_backgroundColor;
 

@@ -6,7 +6,6 @@ add_library(osgrt_graph STATIC
   DrawableInstance.cpp
   InstanceMotionCallback.cpp
   ModelBoundCallback.cpp
-  RayEpsilon.cpp
   RaytraceControls.cpp
   RaytraceGraph.cpp
   RaytraceProgram.cpp

@@ -5,7 +5,6 @@
 #include "graph/DrawableInstance.h"
 #include "graph/InstanceMotionCallback.h"
 #include "graph/ModelBoundCallback.h"
-#include "graph/RayEpsilon.h"
 #include "graph/RebasedViewCallback.h"
 #include "graph/ShaderUniformNames.h"
 #include "pack/PackedSceneBinding.h"
@@ -99,7 +98,6 @@ RaytraceGraph buildRaytraceGraph(osg::Node& model, const CollectedScene& collect
         state->addUniform(control);
     }
     setDebugOutputState(*state, options.debug);
-    state->addUniform(new osg::Uniform(uniformName::rayEpsilon, float(rayEpsilon(collected))));
     osg::ref_ptr<osg::Uniform> background =
         new osg::Uniform(uniformName::backgroundColor, defaultClearColor);
     background->setDataVariance(osg::Object::DYNAMIC);

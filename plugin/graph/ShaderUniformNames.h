@@ -17,8 +17,6 @@ constexpr const char* accelerationStructure = "osgrt_accelerationStructure";
 constexpr const char* maxDepth = "osgrt_maxDepth";
 /// int: position of the debug= output in allDebugOutputs(); 0 draws the reflection.
 constexpr const char* debugOutput = "osgrt_debugOutput";
-/// float: the self-intersection offset of docs/shading-model.md §5.2.
-constexpr const char* rayEpsilon = "osgrt_rayEpsilon";
 /// vec4: the colour of a ray that hits nothing (the camera's clear colour).
 constexpr const char* backgroundColor = "osgrt_backgroundColor";
 /// mat4: eye space to the rebased world, composed in double per cull (RebasedViewCallback).

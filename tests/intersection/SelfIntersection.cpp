@@ -135,8 +135,9 @@ Bounce corner(GeneratorRandom& random, const Placement& place, double nearDistan
         largestInFrame = std::max({largestInFrame, double(std::fabs(f.x())),
                                    double(std::fabs(f.y())), double(std::fabs(f.z()))});
     }
-    // graph/RayEpsilon: 2^-16 times the largest |world coordinate|, whatever the GPU frame;
-    // and the same rule applied to the coordinates the GPU gets.
+    // The design's fixed offset (docs/shading-model.md §5.2): 2^-16 times the largest |world
+    // coordinate|, whatever the GPU frame; and the same rule applied to the coordinates the GPU
+    // gets.
     bounce.worldEpsilon = float(std::ldexp(largest, -16));
     bounce.frameEpsilon = float(std::ldexp(largestInFrame, -16));
     const osg::Vec3d origin = p - incoming * 2.0;

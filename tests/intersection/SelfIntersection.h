@@ -27,8 +27,8 @@ struct OffsetStrategy
 
 /// "none": p itself (the control: it shows the family does provoke self-intersection);
 /// "fixed_epsilon": p + epsilon * facing, epsilon = 2^-16 * the largest |world coordinate|
-/// (graph/RayEpsilon, computed on world positions even though the GPU works rebased);
-/// "fixed_epsilon_rebased": the same rule on the coordinates the GPU gets;
+/// (the design's fixed offset, docs/shading-model.md §5.2, computed on world positions even though
+/// the GPU works rebased); "fixed_epsilon_rebased": the same rule on the coordinates the GPU gets;
 /// "error_bounded": offsetRayOrigin(p, facing) of shaders/ray_offset.glsl.
 const std::vector<OffsetStrategy>& offsetStrategies();
 
