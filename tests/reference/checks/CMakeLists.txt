@@ -4,12 +4,10 @@
 
 add_library(osgrt_reference_checks STATIC
   ReferenceChecks.cpp
-  TestScenes.cpp
-  "${PROJECT_SOURCE_DIR}/scenes/generator/SceneBuilding.cpp")
+  TestScenes.cpp)
 target_include_directories(osgrt_reference_checks PUBLIC
-  "${PROJECT_SOURCE_DIR}/tests/collect"
-  "${PROJECT_SOURCE_DIR}/scenes/generator")
-target_link_libraries(osgrt_reference_checks PUBLIC osgrt_reference_tracer)
+  "${PROJECT_SOURCE_DIR}/tests/collect")
+target_link_libraries(osgrt_reference_checks PUBLIC osgrt_reference_tracer osgrt_scene_building)
 
 set(in_process_tests
   directional_light_lambert_phong_local_and_infinite_viewer
