@@ -1,4 +1,5 @@
 add_subdirectory(cli)
 add_subdirectory(osgrt-render)
+add_subdirectory(embree-anchor)
 add_subdirectory(osgrt-bench)
 add_subdirectory(osgrt-soak)

@@ -32,7 +32,7 @@ function(osgrt_add_test)
     LABELS "${T_LABELS}")
 endfunction()
 
-foreach(dir fork gl collect reference pack graph raytrace bench soak intersection)
+foreach(dir fork gl collect reference pack graph raytrace bench soak intersection embree)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()

@@ -1,0 +1,15 @@
+# The Embree CPU anchor (apps/embree-anchor) against the reference tracer, label "embree".
+if(NOT TARGET osgrt_embree_anchor OR NOT TARGET osgrt_reference_tracer)
+  osgrt_add_test(NAME embree.first_hits_match_reference
+    COMMAND sh -c "echo 'skipped: needs Embree 3 and the reference tracer (OpenEXR)'; exit 77"
+    LABELS embree)
+  return()
+endif()
+
+add_executable(embree_first_hits_match_reference embree_first_hits_match_reference.cpp)
+target_include_directories(embree_first_hits_match_reference PRIVATE
+  "${PROJECT_SOURCE_DIR}/tests/collect")
+target_link_libraries(embree_first_hits_match_reference PRIVATE
+  osgRaytrace::embree_anchor osgrt_reference_tracer osgrt_scene_building)
+osgrt_add_test(NAME embree.first_hits_match_reference
+  COMMAND embree_first_hits_match_reference LABELS embree TIMEOUT 300)
