@@ -1,5 +1,7 @@
 #include "BenchReport.h"
 
+#include "ReportFormat.h"
+
 #include <cmath>
 #include <functional>
 #include <iomanip>
@@ -9,35 +11,6 @@ namespace osgrt::bench
 {
 namespace
 {
-
-/// A cell is text (quoted in JSON), a number, or a number that is undefined (a ratio over
-/// zero): "nan" in CSV, null in JSON, which has no NaN.
-struct Cell
-{
-    enum Kind
-    {
-        Text,
-        Number,
-        Undefined
-    };
-    Kind kind;
-    std::string text;
-
-    std::string csv() const { return kind == Undefined ? std::string("nan") : text; }
-};
-
-Cell number(double value)
-{
-    if (!std::isfinite(value)) return {Cell::Undefined, std::string()};
-    std::ostringstream out;
-    out << std::setprecision(6) << value;
-    return {Cell::Number, out.str()};
-}
-
-Cell text(const std::string& value)
-{
-    return {Cell::Text, value};
-}
 
 struct Column
 {
@@ -85,6 +58,8 @@ const std::vector<Column>& benchColumns()
     return columns;
 }
 
+} // namespace
+
 std::vector<std::pair<const char*, std::string>> environmentFields(const BenchEnvironment& e)
 {
     return {{"cpu", e.machine.cpuModel},
@@ -94,36 +69,6 @@ std::vector<std::pair<const char*, std::string>> environmentFields(const BenchEn
             {"gl_renderer", e.glRenderer},
             {"gl_version", e.glVersion}};
 }
-
-std::string csvField(const std::string& value)
-{
-    if (value.find_first_of(",\"\n") == std::string::npos) return value;
-    std::string quoted = "\"";
-    for (char c : value)
-        quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return quoted + "\"";
-}
-
-std::string jsonString(const std::string& value)
-{
-    std::string quoted = "\"";
-    for (char c : value)
-    {
-        if (c == '"' || c == '\\')
-            quoted += std::string("\\") + c;
-        else if (static_cast<unsigned char>(c) < 0x20)
-        {
-            std::ostringstream escape;
-            escape << "\\u" << std::hex << std::setw(4) << std::setfill('0') << int(c);
-            quoted += escape.str();
-        }
-        else
-            quoted += c;
-    }
-    return quoted + "\"";
-}
-
-} // namespace
 
 double BenchRow::frameRatio() const
 {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace osgrt::bench
@@ -60,6 +61,9 @@ struct BenchEnvironment
     std::string glRenderer;
     std::string glVersion;
 };
+
+/// The environment as (column name, value) pairs, in CSV order.
+std::vector<std::pair<const char*, std::string>> environmentFields(const BenchEnvironment& e);
 
 /// Header line and one line per row; the environment goes into columns of its own so that
 /// a CSV file stands alone.
