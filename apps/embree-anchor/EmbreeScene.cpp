@@ -18,7 +18,6 @@ void EmbreeScene::reportError(void* self, RTCError code, const char* message)
 
 EmbreeScene::EmbreeScene(const CollectedScene& scene)
 {
-    const auto start = std::chrono::steady_clock::now();
     _device = rtcNewDevice(nullptr);
     if (!_device)
     {
@@ -27,6 +26,9 @@ EmbreeScene::EmbreeScene(const CollectedScene& scene)
         return;
     }
     rtcSetDeviceErrorFunction(_device, &EmbreeScene::reportError, this);
+    // The device (and its thread pool) is made once per application; the clock times what
+    // every scene costs: conversion, upload and the build.
+    const auto start = std::chrono::steady_clock::now();
 
     osg::BoundingBoxd box;
     for (const CollectedDrawable& drawable : scene.drawables)

@@ -38,7 +38,8 @@ public:
     RTCScene handle() const { return _scene; }
     const osg::Vec3d& origin() const { return _origin; }
     std::size_t triangleCount() const { return _triangles; }
-    /// Wall-clock seconds of geometry creation, upload and rtcCommitScene (the BVH build).
+    /// Wall-clock seconds of geometry creation, upload and rtcCommitScene (the BVH build), not
+    /// of the device's creation.
     double buildSeconds() const { return _buildSeconds; }
 
 private:
