@@ -105,6 +105,55 @@ BenchParse parseBenchOptions(int argc, char** argv, BenchOptions& options, std::
                 return BenchParse::Invalid;
             }
         }
+        else if (argument == "--scaling")
+        {
+            std::vector<std::string> sizes;
+            if (!value(text) || !parseList(argument, text, sizes, error))
+                return BenchParse::Invalid;
+            options.scalingSizes.clear();
+            for (const std::string& size : sizes)
+            {
+                long triangles = 0;
+                if (!cli::parseWholeNumber(size, triangles) || triangles < 1 ||
+                    triangles > BenchOptions::maxScalingTriangles)
+                {
+                    error = "--scaling: '" + size + "' is not a triangle count in 1.." +
+                            std::to_string(BenchOptions::maxScalingTriangles);
+                    return BenchParse::Invalid;
+                }
+                options.scalingSizes.push_back(triangles);
+            }
+        }
+        else if (argument == "--scaling-dir")
+        {
+            if (!value(options.scalingDir)) return BenchParse::Invalid;
+        }
+        else if (argument == "--reduced-size")
+        {
+            if (!value(text) ||
+                !cli::parseImageSize(text, 1, BenchOptions::maxImageSize, options.reducedWidth,
+                                     options.reducedHeight, error))
+                return BenchParse::Invalid;
+        }
+        else if (argument == "--reduce-above")
+        {
+            if (!value(text)) return BenchParse::Invalid;
+            if (!cli::parseWholeNumber(text, options.reduceAbove) || options.reduceAbove < 0)
+            {
+                error = "--reduce-above '" + text + "': a whole number of triangles, 0 or more";
+                return BenchParse::Invalid;
+            }
+        }
+        else if (argument == "--embree-seconds")
+        {
+            if (!value(text)) return BenchParse::Invalid;
+            if (!cli::parseFiniteNumber(text, options.embreeSeconds) ||
+                options.embreeSeconds < 0.0 || options.embreeSeconds > 60.0)
+            {
+                error = "--embree-seconds '" + text + "': a number of seconds in 0..60";
+                return BenchParse::Invalid;
+            }
+        }
         else if (argument == "--csv" || argument == "--json" || argument == "--views")
         {
             std::string& target = argument == "--csv"    ? options.csvFile
@@ -125,7 +174,8 @@ BenchParse parseBenchOptions(int argc, char** argv, BenchOptions& options, std::
 std::string benchUsage()
 {
     std::ostringstream text;
-    text << "Usage: osgrt-bench [--size WxH] [--frames N] [--scenes a.osgt,b.osgt]\n"
+    text << "Usage: osgrt-bench [--size WxH] [--frames N] [--scenes a.osgt,b.osgt | --scaling "
+            "N,N...]\n"
             "                   [--methods "
          << methodNames()
          << "] [--options \"raytrace options\"]\n"
@@ -156,6 +206,14 @@ std::string benchUsage()
             "                  "
          << defaultViewsFile()
          << ")\n"
+            "  --scaling LIST  instead of the scenes: the scaling scene at these triangle counts\n"
+            "                  (e.g. 1000,10000,100000,1000000), each generated into\n"
+            "                  --scaling-dir DIR (default scaling-scenes) and measured with every\n"
+            "                  acceleration structure, plus Embree single-ray on the GPU's own\n"
+            "                  reflection rays (read back with debug=reflection-origin/direction)\n"
+            "  --reduce-above N  with --scaling: accel=spheres on more than N triangles is\n"
+            "                  measured at --reduced-size WxH (default 160x120; 0: never)\n"
+            "  --embree-seconds S  trace the rays with Embree for at least S s (default 1)\n"
             "  --csv FILE      one row per scene and method, machine and GL renderer included\n"
             "  --json FILE     the same as JSON\n"
             "\n"

@@ -12,6 +12,7 @@ struct BenchOptions
 {
     static constexpr int maxImageSize = 4096;
     static constexpr unsigned int maxFrames = 1000;
+    static constexpr long maxScalingTriangles = 20000000;
 
     int width = 320;
     int height = 240;
@@ -27,6 +28,18 @@ struct BenchOptions
     std::string viewsFile;
     std::string csvFile;
     std::string jsonFile;
+
+    /// --scaling: triangle counts of the scaling scene to measure instead of the scenes.
+    std::vector<long> scalingSizes;
+    /// Where the scaling scene's sizes are generated.
+    std::string scalingDir = "scaling-scenes";
+    /// accel=spheres above reduceAbove triangles is measured at reducedWidth x reducedHeight
+    /// (0: never): it tests every triangle of each drawable a ray's sphere test lets through.
+    long reduceAbove = 0;
+    int reducedWidth = 160;
+    int reducedHeight = 120;
+    /// Minimum seconds Embree traces the rays for (repeating the batch), for a stable rate.
+    double embreeSeconds = 1.0;
 };
 
 enum class BenchParse

@@ -13,6 +13,7 @@ add_library(osgrt_bench STATIC
   BenchReport.cpp
   GpuPassTimer.cpp
   MachineInfo.cpp
+  ReportFormat.cpp
   SceneViews.cpp
   Spread.cpp
   TimedRender.cpp)
@@ -25,6 +26,18 @@ target_include_directories(osgrt_bench PUBLIC
 target_link_libraries(osgrt_bench PUBLIC osgRaytrace::headless osgRaytrace::cli
                                          osgrt_reference_tracer osgRaytrace::graph)
 
+# The scaling measurement: the scaling scene's sizes against the Embree anchor.
+if(TARGET osgrt_embree_anchor)
+  add_library(osgrt_bench_scaling STATIC
+    GpuReflectionRays.cpp ScalingAccelerations.cpp ScalingBench.cpp ScalingReport.cpp)
+  target_link_libraries(osgrt_bench_scaling PUBLIC osgrt_bench osgRaytrace::embree_anchor
+                                                   osgrt_scene_building osgRaytrace::pack)
+endif()
+
 add_executable(osgrt-bench main.cpp)
 target_link_libraries(osgrt-bench PRIVATE osgrt_bench)
+if(TARGET osgrt_bench_scaling)
+  target_link_libraries(osgrt-bench PRIVATE osgrt_bench_scaling)
+  target_compile_definitions(osgrt-bench PRIVATE OSGRT_BENCH_HAS_SCALING=1)
+endif()
 install(TARGETS osgrt-bench RUNTIME DESTINATION "${OSGRT_INSTALL_BINDIR}")

@@ -6,6 +6,9 @@
 #include "BenchOptions.h"
 #include "BenchReport.h"
 #include "MachineInfo.h"
+#ifdef OSGRT_BENCH_HAS_SCALING
+#include "ScalingBench.h"
+#endif
 #include "SceneViews.h"
 #include "TimedRender.h"
 
@@ -251,6 +254,50 @@ private:
     std::vector<BenchRow> _rows;
 };
 
+/// --scaling: the scaling scene's sizes instead of the scenes, its own CSV and JSON.
+int runScalingMode(const BenchOptions& options)
+{
+#ifndef OSGRT_BENCH_HAS_SCALING
+    (void)options;
+    std::cerr << program << ": --scaling needs the Embree anchor, which was not built (Embree 3 "
+              << "not found)" << std::endl;
+    return EXIT_USAGE;
+#else
+    BenchEnvironment environment;
+    environment.machine = queryMachineInfo();
+    std::vector<ScalingRow> rows;
+    const bool ok = runScaling(options, environment, rows);
+    const ScalingRatios ratios = computeScalingRatios(rows);
+    std::cout << program << ": scaling ratios: bvh speed-up over spheres "
+              << ratios.bvhSpeedUpOverSpheres << ", bvh " << ratios.largestTriangles << " / "
+              << ratios.tenThousandTriangles << " triangles " << ratios.bvhLargestOverTenThousand
+              << ", GPU / Embree rays/s " << ratios.gpuOverEmbree << " (0: not measured)"
+              << std::endl;
+    for (const std::string& note : ratios.notes)
+        std::cout << program << ":   " << note << std::endl;
+    bool written = true;
+    if (!options.csvFile.empty())
+    {
+        std::ofstream csv(options.csvFile);
+        writeScalingCsv(csv, environment, rows);
+        written = written && bool(csv);
+    }
+    if (!options.jsonFile.empty())
+    {
+        std::ofstream json(options.jsonFile);
+        writeScalingJson(json, environment, options, rows, ratios);
+        written = written && bool(json);
+    }
+    if (!written)
+    {
+        std::cerr << program << ": cannot write '" << options.csvFile << "' or '"
+                  << options.jsonFile << "'" << std::endl;
+        return EXIT_OUTPUT;
+    }
+    return ok ? EXIT_OK : EXIT_FAILED;
+#endif
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -268,6 +315,8 @@ int main(int argc, char** argv)
     case BenchParse::Run:
         break;
     }
+
+    if (!options.scalingSizes.empty()) return runScalingMode(options);
 
     const bool bundled = options.scenes.empty();
     const std::vector<std::string> scenes = bundled ? bundledScenes() : options.scenes;

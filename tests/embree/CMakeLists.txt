@@ -13,3 +13,11 @@ target_link_libraries(embree_first_hits_match_reference PRIVATE
   osgRaytrace::embree_anchor osgrt_reference_tracer osgrt_scene_building)
 osgrt_add_test(NAME embree.first_hits_match_reference
   COMMAND embree_first_hits_match_reference LABELS embree TIMEOUT 300)
+
+# osgrt-bench's scaling mode end to end on tiny sizes (the bench needs the fork's OSMesa setup).
+if(TARGET osgrt_bench_scaling)
+  osgrt_add_test(NAME embree.scaling_mode_smoke
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/scaling_mode_smoke.sh" $<TARGET_FILE:osgrt-bench>
+            "${CMAKE_CURRENT_BINARY_DIR}/scaling-smoke"
+    NEEDS_FORK LABELS embree TIMEOUT 300)
+endif()

@@ -1,0 +1,29 @@
+#ifndef OSGRT_BENCH_SCALINGACCELERATIONS_H
+#define OSGRT_BENCH_SCALINGACCELERATIONS_H
+
+#include "pack/PackStats.h"
+
+#include <string>
+#include <vector>
+
+namespace osgrt::bench
+{
+
+/// One acceleration structure of the plugin as the scaling measurement sees it.
+struct ScalingAcceleration
+{
+    std::string name;   ///< the CSV's accel column
+    std::string option; ///< the raytrace option selecting it ("" for the only one there is)
+    /// Everything the plugin uploads for this structure, per triangle.
+    double (*packedBytesPerTriangle)(const PackStats& stats);
+    /// The plugin's build time of this structure; -1 when it builds none.
+    double (*buildMilliseconds)(const PackStats& stats);
+};
+
+/// Every structure the plugin offers, the one that traces fastest first (it also casts the
+/// rays read back for Embree, which are the same rays whichever structure finds their hits).
+std::vector<ScalingAcceleration> scalingAccelerations();
+
+} // namespace osgrt::bench
+
+#endif

@@ -1,0 +1,188 @@
+#include "ScalingBench.h"
+
+#include "ReportFormat.h"
+
+#include <cmath>
+#include <functional>
+#include <sstream>
+
+namespace osgrt::bench
+{
+namespace
+{
+
+struct ScalingColumn
+{
+    const char* name;
+    std::function<Cell(const ScalingRow&)> value;
+};
+
+/// The one list of columns, in CSV order; JSON uses the same names.
+const std::vector<ScalingColumn>& scalingColumns()
+{
+    using R = const ScalingRow&;
+    static const std::vector<ScalingColumn> columns = {
+        {"requested_triangles", [](R r) { return number(double(r.requestedTriangles)); }},
+        {"triangles", [](R r) { return number(double(r.triangles)); }},
+        {"accel", [](R r) { return text(r.accel); }},
+        {"options", [](R r) { return text(r.options); }},
+        {"width", [](R r) { return number(r.width); }},
+        {"height", [](R r) { return number(r.height); }},
+        {"reduced_size", [](R r) { return number(r.reducedSize ? 1 : 0); }},
+        {"frames", [](R r) { return number(r.frames); }},
+        {"frame_ms_median", [](R r) { return number(r.frameMs.median); }},
+        {"frame_ms_min", [](R r) { return number(r.frameMs.min); }},
+        {"frame_ms_max", [](R r) { return number(r.frameMs.max); }},
+        {"reflection_pass_ms", [](R r) { return number(r.passMs.median); }},
+        {"reflection_pass_ms_min", [](R r) { return number(r.passMs.min); }},
+        {"reflection_pass_ms_max", [](R r) { return number(r.passMs.max); }},
+        {"reflection_rays", [](R r) { return number(double(r.reflectionRays)); }},
+        {"gpu_rays_per_s", [](R r) { return number(r.gpuRaysPerSecond); }},
+        {"embree_rays", [](R r) { return number(double(r.embreeRays)); }},
+        {"embree_threads", [](R r) { return number(r.embreeThreads); }},
+        {"embree_rays_per_s", [](R r) { return number(r.embreeRaysPerSecond); }},
+        {"gpu_over_embree", [](R r) { return number(r.gpuOverEmbree()); }},
+        {"packed_bytes_per_triangle", [](R r) { return number(r.packedBytesPerTriangle); }},
+        {"bvh_build_ms", [](R r) { return number(r.bvhBuildMs); }},
+        {"embree_build_ms", [](R r) { return number(r.embreeBuildMs); }},
+        {"first_hit_agreement", [](R r) { return number(r.firstHitAgreement); }},
+        {"gl_errors", [](R r) { return number(r.glErrors); }},
+    };
+    return columns;
+}
+
+const ScalingRow* findRow(const std::vector<ScalingRow>& rows, std::size_t triangles,
+                          const std::string& accel)
+{
+    for (const ScalingRow& row : rows)
+        if (row.triangles == triangles && row.accel == accel) return &row;
+    return nullptr;
+}
+
+std::string format(double value)
+{
+    std::ostringstream out;
+    out.precision(4);
+    out << value;
+    return out.str();
+}
+
+} // namespace
+
+ScalingRatios computeScalingRatios(const std::vector<ScalingRow>& rows)
+{
+    ScalingRatios ratios;
+    if (rows.empty()) return ratios;
+    std::size_t smallestGap = 0;
+    for (const ScalingRow& row : rows)
+    {
+        ratios.largestTriangles = std::max(ratios.largestTriangles, row.triangles);
+        const std::size_t gap =
+            row.triangles > 10000 ? row.triangles - 10000 : 10000 - row.triangles;
+        if (ratios.tenThousandTriangles == 0 || gap < smallestGap)
+        {
+            ratios.tenThousandTriangles = row.triangles;
+            smallestGap = gap;
+        }
+    }
+    const std::size_t largest = ratios.largestTriangles;
+    const ScalingRow* bvh = findRow(rows, largest, "bvh");
+    const ScalingRow* spheres = findRow(rows, largest, "spheres");
+    if (bvh && spheres && bvh->passMs.median > 0.0 && spheres->gpuRaysPerSecond > 0.0)
+    {
+        if (bvh->width == spheres->width && bvh->height == spheres->height)
+        {
+            ratios.bvhSpeedUpOverSpheres = spheres->passMs.median / bvh->passMs.median;
+            ratios.notes.push_back("bvh over spheres at " + std::to_string(largest) +
+                                   " triangles: reflection-pass time, same image size");
+        }
+        else
+        {
+            ratios.bvhSpeedUpOverSpheres = bvh->gpuRaysPerSecond / spheres->gpuRaysPerSecond;
+            ratios.notes.push_back("bvh over spheres at " + std::to_string(largest) +
+                                   " triangles: reflection rays per second, spheres measured at " +
+                                   std::to_string(spheres->width) + "x" +
+                                   std::to_string(spheres->height) + " and bvh at " +
+                                   std::to_string(bvh->width) + "x" + std::to_string(bvh->height));
+        }
+    }
+    const ScalingRow* bvhTenK = findRow(rows, ratios.tenThousandTriangles, "bvh");
+    if (bvh && bvhTenK && bvhTenK->passMs.median > 0.0 && bvh->width == bvhTenK->width &&
+        bvh->height == bvhTenK->height)
+    {
+        ratios.bvhLargestOverTenThousand = bvh->passMs.median / bvhTenK->passMs.median;
+        ratios.notes.push_back("bvh reflection-pass time at " + std::to_string(largest) + " over " +
+                               std::to_string(ratios.tenThousandTriangles) + " triangles");
+    }
+    const ScalingRow* gpu = bvh ? bvh : findRow(rows, largest, rows.front().accel);
+    if (gpu && gpu->embreeRaysPerSecond > 0.0)
+    {
+        ratios.gpuOverEmbree = gpu->gpuOverEmbree();
+        ratios.notes.push_back("GPU path (" + gpu->accel + ") reflection rays/s over Embree " +
+                               "rtcIntersect1 rays/s on " + std::to_string(gpu->embreeThreads) +
+                               " threads, " + std::to_string(largest) +
+                               " triangles: " + format(gpu->gpuRaysPerSecond / 1e6) + " M / " +
+                               format(gpu->embreeRaysPerSecond / 1e6) + " M");
+    }
+    return ratios;
+}
+
+void writeScalingCsv(std::ostream& out, const BenchEnvironment& environment,
+                     const std::vector<ScalingRow>& rows)
+{
+    const auto fields = environmentFields(environment);
+    std::string header;
+    for (const ScalingColumn& column : scalingColumns())
+        header += (header.empty() ? "" : ",") + std::string(column.name);
+    for (const auto& field : fields)
+        header += std::string(",") + field.first;
+    out << header << "\n";
+    for (const ScalingRow& row : rows)
+    {
+        std::string line;
+        for (const ScalingColumn& column : scalingColumns())
+            line += (line.empty() ? "" : ",") + csvField(column.value(row).csv());
+        for (const auto& field : fields)
+            line += "," + csvField(field.second);
+        out << line << "\n";
+    }
+}
+
+void writeScalingJson(std::ostream& out, const BenchEnvironment& environment,
+                      const BenchOptions& options, const std::vector<ScalingRow>& rows,
+                      const ScalingRatios& ratios)
+{
+    out << "{\n  \"environment\": {";
+    bool first = true;
+    for (const auto& field : environmentFields(environment))
+    {
+        out << (first ? "\n" : ",\n") << "    " << jsonString(field.first) << ": "
+            << jsonString(field.second);
+        first = false;
+    }
+    out << "\n  },\n  \"width\": " << options.width << ",\n  \"height\": " << options.height
+        << ",\n  \"rows\": [";
+    for (std::size_t r = 0; r < rows.size(); ++r)
+    {
+        out << (r ? ",\n" : "\n") << "    {";
+        bool firstCell = true;
+        for (const ScalingColumn& column : scalingColumns())
+        {
+            out << (firstCell ? "" : ", ") << jsonString(column.name) << ": "
+                << jsonValue(column.value(rows[r]));
+            firstCell = false;
+        }
+        out << "}";
+    }
+    auto ratio = [](double value) { return jsonValue(value > 0.0 ? number(value) : number(NAN)); };
+    out << "\n  ],\n  \"ratios\": {\n    \"largest_triangles\": " << ratios.largestTriangles
+        << ",\n    \"ten_thousand_triangles\": " << ratios.tenThousandTriangles
+        << ",\n    \"bvh_speed_up_over_spheres\": " << ratio(ratios.bvhSpeedUpOverSpheres)
+        << ",\n    \"bvh_largest_over_ten_thousand\": " << ratio(ratios.bvhLargestOverTenThousand)
+        << ",\n    \"gpu_over_embree\": " << ratio(ratios.gpuOverEmbree) << ",\n    \"notes\": [";
+    for (std::size_t i = 0; i < ratios.notes.size(); ++i)
+        out << (i ? ", " : "") << jsonString(ratios.notes[i]);
+    out << "]\n  }\n}\n";
+}
+
+} // namespace osgrt::bench
