@@ -94,9 +94,14 @@ public:
         const std::vector<ScalingAcceleration> accels = scalingAccelerations();
         const ScalingAcceleration& fastest = accels.front();
 
-        // The GPU's first reflection rays at the main size, and Embree on them.
+        // The GPU's first reflection rays, cast by the fastest structure at the image size it
+        // is measured at, and Embree on them.
+        const std::size_t triangles = collected.triangleCount();
+        const bool fastestReduced = reduced(fastest, triangles);
         GpuReflectionRays gpu;
-        if (!readRays(file + ".raytrace", fastest, _options.width, _options.height, gpu))
+        if (!readRays(file + ".raytrace", fastest,
+                      fastestReduced ? _options.reducedWidth : _options.width,
+                      fastestReduced ? _options.reducedHeight : _options.height, gpu))
             return false;
         const anchor::AnchorTraceResult traced =
             anchor::traceFirstHits(embree, gpu.rays, 0, _options.embreeSeconds);
@@ -111,8 +116,7 @@ public:
             row.triangles = collected.triangleCount();
             row.accel = accel.name;
             row.options = timedOptions(accel);
-            row.reducedSize = accel.name == "spheres" && _options.reduceAbove > 0 &&
-                              long(row.triangles) > _options.reduceAbove;
+            row.reducedSize = reduced(accel, triangles);
             row.width = row.reducedSize ? _options.reducedWidth : _options.width;
             row.height = row.reducedSize ? _options.reducedHeight : _options.height;
             row.frames = _options.frames;
@@ -129,9 +133,9 @@ public:
             row.passMs = spreadOf(times(timed, true));
             row.glErrors = _glErrors->getCount();
             row.reflectionRays = gpu.tracedRays;
-            if (row.reducedSize)
+            if (row.reducedSize != fastestReduced)
             {
-                // The rays of the smaller image, counted the same way.
+                // The rays at this row's image size, counted the same way.
                 GpuReflectionRays small;
                 if (!readRays(file + ".raytrace", fastest, row.width, row.height, small))
                 {
@@ -168,6 +172,12 @@ public:
     }
 
 private:
+    bool reduced(const ScalingAcceleration& accel, std::size_t triangles) const
+    {
+        return accel.name == "spheres" && _options.reduceAbove > 0 &&
+               long(triangles) > _options.reduceAbove;
+    }
+
     std::string timedOptions(const ScalingAcceleration& accel) const
     {
         std::string options = "mode=shader-reflective";
