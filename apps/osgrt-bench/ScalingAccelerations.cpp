@@ -1,14 +1,56 @@
 #include "ScalingAccelerations.h"
 
+#include "options/RaytraceOptions.h"
+
 namespace osgrt::bench
 {
+namespace
+{
+
+double perTriangle(std::size_t bytes, const PackStats& stats)
+{
+    return stats.triangles == 0 ? 0.0 : double(bytes) / double(stats.triangles);
+}
+
+// The plugin packs both levels of the BVH whichever structure traces; accel=spheres reads
+// everything but the BVH nodes (it does read the instance records), so its bytes leave the
+// nodes out: what a build with spheres alone would upload.
+double spheresBytes(const PackStats& stats)
+{
+    const std::size_t nodes =
+        stats.bottomLevelBytes + std::size_t(stats.topLevelNodes) * stats.bytesPerNode;
+    return perTriangle(stats.totalBytes() - nodes, stats);
+}
+
+double bvhBytes(const PackStats& stats)
+{
+    return perTriangle(stats.totalBytes(), stats);
+}
+
+double bvhBuild(const PackStats& stats)
+{
+    return stats.bvhBuildMilliseconds;
+}
+
+double noBuild(const PackStats&)
+{
+    return -1.0;
+}
+
+} // namespace
 
 std::vector<ScalingAcceleration> scalingAccelerations()
 {
-    // The plugin traces every drawable whose bounding sphere the ray can reach, all of its
-    // triangles: it has no other structure and no option to choose one.
-    return {{"spheres", "", [](const PackStats& stats) { return stats.totalBytesPerTriangle(); },
-             [](const PackStats&) { return -1.0; }}};
+    // allAccelerationStructures() lists the BVH first, the fastest.
+    std::vector<ScalingAcceleration> accels;
+    for (AccelerationStructure accel : allAccelerationStructures())
+    {
+        const std::string name = accelerationStructureName(accel);
+        const bool bvh = accel == AccelerationStructure::Bvh;
+        accels.push_back(
+            {name, "accel=" + name, bvh ? &bvhBytes : &spheresBytes, bvh ? &bvhBuild : &noBuild});
+    }
+    return accels;
 }
 
 } // namespace osgrt::bench

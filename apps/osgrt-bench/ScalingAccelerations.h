@@ -13,7 +13,7 @@ namespace osgrt::bench
 struct ScalingAcceleration
 {
     std::string name;   ///< the CSV's accel column
-    std::string option; ///< the raytrace option selecting it ("" for the only one there is)
+    std::string option; ///< the raytrace option selecting it
     /// Everything the plugin uploads for this structure, per triangle.
     double (*packedBytesPerTriangle)(const PackStats& stats);
     /// The plugin's build time of this structure; -1 when it builds none.
