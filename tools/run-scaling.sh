@@ -13,4 +13,7 @@ build=${OSGRT_BUILD_DIR:-$repo/build}
   --reduce-above "${REDUCE_ABOVE:-200000}" --reduced-size "${REDUCED_SIZE:-80x60}" \
   --scaling-dir "$build/scaling-scenes" \
   --csv "$repo/docs/bench-scaling.csv" --json "$repo/docs/bench-scaling.json"
-python3 "$repo/tools/plot-scaling.py" "$repo/docs/bench-scaling.json" "$repo/docs/bench-scaling.png"
+# The distribution's matplotlib (python3-matplotlib) when the python3 on PATH has none.
+python=python3
+$python -c 'import matplotlib' 2>/dev/null || python=/usr/bin/python3
+$python "$repo/tools/plot-scaling.py" "$repo/docs/bench-scaling.json" "$repo/docs/bench-scaling.png"

@@ -41,7 +41,6 @@ double noBuild(const PackStats&)
 
 std::vector<ScalingAcceleration> scalingAccelerations()
 {
-    // allAccelerationStructures() lists the BVH first, the fastest.
     std::vector<ScalingAcceleration> accels;
     for (AccelerationStructure accel : allAccelerationStructures())
     {

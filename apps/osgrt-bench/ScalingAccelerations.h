@@ -20,8 +20,7 @@ struct ScalingAcceleration
     double (*buildMilliseconds)(const PackStats& stats);
 };
 
-/// Every structure the plugin offers, the one that traces fastest first (it also casts the
-/// rays read back for Embree, which are the same rays whichever structure finds their hits).
+/// Every structure the plugin offers, in allAccelerationStructures()' order.
 std::vector<ScalingAcceleration> scalingAccelerations();
 
 } // namespace osgrt::bench

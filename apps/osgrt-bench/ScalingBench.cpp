@@ -92,21 +92,8 @@ public:
         if (!embree.valid()) return fail("'" + file + "': " + embree.error());
 
         const std::vector<ScalingAcceleration> accels = scalingAccelerations();
-        const ScalingAcceleration& fastest = accels.front();
-
-        // The GPU's first reflection rays, cast by the fastest structure at the image size it
-        // is measured at, and Embree on them.
         const std::size_t triangles = collected.triangleCount();
-        const bool fastestReduced = reduced(fastest, triangles);
-        GpuReflectionRays gpu;
-        if (!readRays(file + ".raytrace", fastest,
-                      fastestReduced ? _options.reducedWidth : _options.width,
-                      fastestReduced ? _options.reducedHeight : _options.height, gpu))
-            return false;
-        const anchor::AnchorTraceResult traced =
-            anchor::traceFirstHits(embree, gpu.rays, 0, _options.embreeSeconds);
-        const double agreement = firstHitAgreement(
-            traced.hits, gpu.hits, anchor::anchorTieDistance(sceneScale(collected)));
+        const double tieDistance = anchor::anchorTieDistance(sceneScale(collected));
 
         bool ok = true;
         for (const ScalingAcceleration& accel : accels)
@@ -132,18 +119,18 @@ public:
             row.frameMs = spreadOf(times(timed, false));
             row.passMs = spreadOf(times(timed, true));
             row.glErrors = _glErrors->getCount();
-            row.reflectionRays = gpu.tracedRays;
-            if (row.reducedSize != fastestReduced)
+            // This structure's own first reflection rays at its image size, and Embree on
+            // them: the rays are the same whichever structure casts them, the first hits
+            // should be too.
+            GpuReflectionRays gpu;
+            if (!readRays(file + ".raytrace", accel, row.width, row.height, gpu))
             {
-                // The rays at this row's image size, counted the same way.
-                GpuReflectionRays small;
-                if (!readRays(file + ".raytrace", fastest, row.width, row.height, small))
-                {
-                    ok = false;
-                    continue;
-                }
-                row.reflectionRays = small.tracedRays;
+                ok = false;
+                continue;
             }
+            const anchor::AnchorTraceResult traced =
+                anchor::traceFirstHits(embree, gpu.rays, 0, _options.embreeSeconds);
+            row.reflectionRays = gpu.tracedRays;
             row.gpuRaysPerSecond = row.passMs.median > 0.0
                                        ? double(row.reflectionRays) / (row.passMs.median * 1e-3)
                                        : 0.0;
@@ -153,7 +140,7 @@ public:
             row.embreeThreads = traced.threads;
             row.embreeRaysPerSecond = traced.raysPerSecond;
             row.embreeBuildMs = embree.buildSeconds() * 1e3;
-            row.firstHitAgreement = agreement;
+            row.firstHitAgreement = firstHitAgreement(traced.hits, gpu.hits, tieDistance);
 
             std::cout << program << ": scaling " << row.triangles << " triangles, " << row.accel
                       << (row.reducedSize ? " (reduced size)" : "") << " " << row.width << "x"

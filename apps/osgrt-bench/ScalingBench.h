@@ -12,7 +12,8 @@ namespace osgrt::bench
 {
 
 /// One size of the scaling scene (scenes/generator/ScalingScene.h) with one acceleration
-/// structure. The Embree columns are the size's: the same GPU rays for every structure.
+/// structure. The Embree columns are for this row's GPU rays, read back from this structure's
+/// debug outputs at this row's image size.
 struct ScalingRow
 {
     long requestedTriangles = 0;
@@ -36,7 +37,8 @@ struct ScalingRow
     unsigned int embreeThreads = 0;
     double embreeRaysPerSecond = 0.0;
     double embreeBuildMs = 0.0;
-    /// Fraction of those rays whose GPU first hit (debug=first-hit) is Embree's.
+    /// Fraction of those rays whose GPU first hit (debug=first-hit with this structure) is
+    /// Embree's.
     double firstHitAgreement = 0.0;
     unsigned int glErrors = 0;
 
