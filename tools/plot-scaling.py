@@ -4,7 +4,8 @@
 Left: the reflection pass's time against the scene's triangle count, log-log, one line per
 acceleration structure. Right: reflection rays per second of the GPU path per accel and of the
 Embree single-ray CPU anchor on the same rays. The title names the machine and the GL renderer
-the numbers come from; points measured at a smaller image or capped are marked as such.
+the numbers come from; points measured at a smaller image, or whose first hits show the driver
+cut the work short, are marked as such.
 
 usage: tools/plot-scaling.py bench-scaling.json bench-scaling.png
 """
@@ -43,13 +44,22 @@ def main(argv):
                 notes.append("lower bound")
             if (r["width"], r["height"]) != (data["width"], data["height"]):
                 notes.append("%dx%d" % (r["width"], r["height"]))
+            if r["first_hit_agreement"] is not None and r["first_hit_agreement"] < 0.99:
+                # The driver cut the shader's loops short (apps/osgrt-bench/README.md): the
+                # time is a lower bound of the full work.
+                notes.append("lower bound (%.0f%% hits right)" % (100 * r["first_hit_agreement"]))
             if notes:
-                left.annotate(", ".join(notes), (r["triangles"], r["reflection_pass_ms"]),
-                              textcoords="offset points", xytext=(4, 4), fontsize=7)
-    sizes = sorted({r["triangles"]: r for r in rows}.values(), key=lambda r: r["triangles"])
-    right.plot([r["triangles"] for r in sizes], [r["embree_rays_per_s"] for r in sizes],
+                left.annotate("\n".join(notes), (r["triangles"], r["reflection_pass_ms"]),
+                              textcoords="offset points", xytext=(-6, 6), ha="right",
+                              fontsize=7)
+    # Embree's rate per size: the mean over the rows at the main image size.
+    main = [r for r in rows if (r["width"], r["height"]) == (data["width"], data["height"])]
+    sizes = sorted({r["triangles"] for r in main})
+    embree = [sum(r["embree_rays_per_s"] for r in main if r["triangles"] == n) /
+              len([r for r in main if r["triangles"] == n]) for n in sizes]
+    right.plot(sizes, embree,
                marker="D", color="black",
-               label="Embree rtcIntersect1, %d threads" % sizes[0]["embree_threads"])
+               label="Embree rtcIntersect1, %d threads" % main[0]["embree_threads"])
 
     for axes in (left, right):
         axes.set_xscale("log")
@@ -57,12 +67,14 @@ def main(argv):
         axes.set_xlabel("triangles in the scene")
         axes.grid(True, which="both", alpha=0.3)
         axes.legend()
-    left.set_ylabel("reflection pass, ms per frame (GL timer query)")
+    left.set_ylabel("reflection pass, ms per frame (glFinish fences)")
     left.set_title("Reflection pass time, %dx%d" % (data["width"], data["height"]))
     right.set_ylabel("reflection rays per second")
     right.set_title("Reflection rays/s: GPU path and Embree on the same rays")
-    fig.suptitle("%s — GL renderer: %s" % (data.get("machine", "?"), data.get("gl_renderer", "?")),
-                 fontsize=9)
+    env = data.get("environment", {})
+    fig.suptitle("%s, %s hardware threads — GL renderer: %s, %s" %
+                 (env.get("cpu", "?"), env.get("cores", "?"), env.get("gl_renderer", "?"),
+                  env.get("gl_version", "?")), fontsize=9)
     fig.tight_layout()
     fig.savefig(argv[2], dpi=100)
     print("plot-scaling: wrote %s" % argv[2])
