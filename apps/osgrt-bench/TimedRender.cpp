@@ -52,12 +52,14 @@ RenderResult renderTimed(const RenderRequest& request)
     result.gl = queryCurrentGLInfo();
     context->releaseContext();
 
-    viewer.frame();
+    // Every frame at simulation time 0: animated scenes hold the pose the CPU reference is
+    // collected in (placeAnimationsAtTimeZero), so accuracy compares the same scene.
+    viewer.frame(0.0);
     timer->clear();
     for (unsigned int frame = 0; frame < request.frames; ++frame)
     {
         const auto start = std::chrono::steady_clock::now();
-        viewer.frame();
+        viewer.frame(0.0);
         const std::chrono::duration<double, std::milli> wall =
             std::chrono::steady_clock::now() - start;
         result.wallMs.push_back(wall.count());

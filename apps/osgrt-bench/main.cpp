@@ -19,8 +19,10 @@
 #include "tracer/ReferenceRenderer.h"
 #include "tracer/ViewerCamera.h"
 
+#include <osg/FrameStamp>
 #include <osgDB/FileNameUtils>
 #include <osgDB/FileUtils>
+#include <osgUtil/UpdateVisitor>
 
 #include <algorithm>
 #include <fstream>
@@ -51,6 +53,19 @@ std::vector<std::string> bundledScenes()
         if (osgDB::getLowerCaseFileExtension(name) == "osgt")
             scenes.push_back(osgDB::concatPaths(sceneFolder(), name));
     return scenes;
+}
+
+/// One update traversal at simulation time 0, as the viewer's first frame runs it: the pose
+/// TimedRender renders every frame in.
+void placeAnimationsAtTimeZero(osg::Node& scene)
+{
+    osg::ref_ptr<osg::FrameStamp> stamp = new osg::FrameStamp;
+    stamp->setReferenceTime(0.0);
+    stamp->setSimulationTime(0.0);
+    osgUtil::UpdateVisitor update;
+    update.setFrameStamp(stamp.get());
+    update.setTraversalNumber(stamp->getFrameNumber());
+    scene.accept(update);
 }
 
 std::vector<double> frameTimes(const RenderResult& render, bool reflectionPass)
@@ -88,6 +103,7 @@ public:
 
         const SceneLoadResult loaded = loadScene(sceneFile, "");
         if (loaded.status != SceneLoadStatus::Loaded) return fail(loaded.error);
+        placeAnimationsAtTimeZero(*loaded.scene);
         CollectOptions collectOptions;
         collectOptions.reflectRules = settings.reflectRules;
         const CollectedScene collected = collectScene(*loaded.scene, collectOptions);
