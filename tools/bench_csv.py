@@ -3,8 +3,8 @@
 import csv
 import math
 
-TEXT_COLUMNS = {"scene", "method", "options", "view", "cpu", "lp_num_threads", "gl_vendor",
-                "gl_renderer", "gl_version"}
+TEXT_COLUMNS = {"scene", "method", "accel", "options", "view", "cpu", "lp_num_threads",
+                "gl_vendor", "gl_renderer", "gl_version"}
 
 
 def read_rows(path):

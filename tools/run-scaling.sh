@@ -17,3 +17,4 @@ build=${OSGRT_BUILD_DIR:-$repo/build}
 python=python3
 $python -c 'import matplotlib' 2>/dev/null || python=/usr/bin/python3
 $python "$repo/tools/plot-scaling.py" "$repo/docs/bench-scaling.json" "$repo/docs/bench-scaling.png"
+python3 "$repo/tools/scaling-readme-summary.py" "$repo/README.md" "$repo/docs/bench-scaling.csv"
