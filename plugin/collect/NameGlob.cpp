@@ -13,15 +13,16 @@ bool matchesGlob(const std::string& glob, const std::string& name)
     std::size_t starGlob = std::string::npos, starName = 0;
     while (n < name.size())
     {
-        if (g < glob.size() && (glob[g] == '?' || glob[g] == name[n]))
-        {
-            ++g;
-            ++n;
-        }
-        else if (g < glob.size() && glob[g] == '*')
+        // '*' first: a glob star facing a '*' in the name is still a wildcard, not a literal.
+        if (g < glob.size() && glob[g] == '*')
         {
             starGlob = g++;
             starName = n;
+        }
+        else if (g < glob.size() && (glob[g] == '?' || glob[g] == name[n]))
+        {
+            ++g;
+            ++n;
         }
         else if (starGlob != std::string::npos)
         {

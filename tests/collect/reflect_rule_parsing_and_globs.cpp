@@ -99,6 +99,9 @@ int main()
     CHECK(osgrt::matchesGlob("**x", "x"));
     CHECK(!osgrt::matchesGlob("", "x"));
     CHECK(osgrt::matchesGlob("", ""));
+    // A '*' in the name does not turn the glob's '*' facing it into a literal.
+    CHECK(osgrt::matchesGlob("*a*", "*a*?"));
+    CHECK(osgrt::matchesGlob("*x", "*yx"));
 
     return osgrt_test::finishChecks("reflect_rule_parsing_and_globs");
 }
