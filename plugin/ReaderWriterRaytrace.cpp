@@ -182,13 +182,19 @@ private:
             warn(file, LoaderStage::Collect, warning);
         const osgrt::CollectStats& stats = collected.stats;
         if (stats.trianglesDroppedNonFinite + stats.trianglesDroppedDegenerate +
-                stats.trianglesDroppedBadIndex >
+                stats.trianglesDroppedBadIndex + stats.vertexRunsClipped >
             0)
+        {
+            std::string clipped;
+            if (stats.vertexRunsClipped > 0)
+                clipped = ", and clipped " + std::to_string(stats.vertexRunsClipped) +
+                          " vertex runs to the vertex array";
             notice(file, LoaderStage::Collect,
                    "dropped " + std::to_string(stats.trianglesDroppedNonFinite) + " non-finite, " +
                        std::to_string(stats.trianglesDroppedDegenerate) + " degenerate and " +
                        std::to_string(stats.trianglesDroppedBadIndex) +
-                       " out-of-range triangles from the raytraced scene");
+                       " out-of-range triangles from the raytraced scene" + clipped);
+        }
         if (stats.drawablesWithGeneratedNormals > 0)
             notice(file, LoaderStage::Collect,
                    std::to_string(stats.drawablesWithGeneratedNormals) +

@@ -40,6 +40,7 @@ std::string CollectedScene::summary() const
         {"textured without texcoords", stats.texturedWithoutTexCoords},
         {"unsupported primitive sets", stats.primitiveSetsUnsupported},
         {"truncated primitive sets", stats.primitiveSetsTruncated},
+        {"vertex runs clipped to the vertex array", stats.vertexRunsClipped},
         {"skipped: not osg::Geometry", stats.skippedNotGeometry},
         {"skipped: no vertices", stats.skippedNoVertices},
         {"skipped: unreadable vertices", stats.skippedUnreadableVertices},

@@ -160,6 +160,9 @@ struct CollectStats
     unsigned int primitiveSetsUnsupported = 0;
     /// DrawElements GL_TRIANGLES whose index count is not a multiple of 3: the tail is ignored.
     unsigned int primitiveSetsTruncated = 0;
+    /// DrawArrays, DrawArrayLengths or MultiDrawArrays runs with a negative first, starting past
+    /// the vertex array or reaching far beyond it: clipped (PrimitiveTriangles.h).
+    unsigned int vertexRunsClipped = 0;
 
     // Geometries skipped, by reason.
     /// Drawables that are not osg::Geometry (osgText, custom drawables): no arrays to read.

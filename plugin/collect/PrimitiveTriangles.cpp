@@ -2,6 +2,8 @@
 
 #include <osg/TriangleIndexFunctor>
 
+#include <cstdint>
+
 namespace osgrt
 {
 
@@ -19,7 +21,35 @@ struct IndexSink
     }
 };
 
-using TriangleIndexCollector = osg::TriangleIndexFunctor<IndexSink>;
+/// TriangleIndexFunctor with its vertex runs (DrawArrays, DrawArrayLengths, MultiDrawArrays)
+/// clipped to the vertex array; see the header for why.
+class TriangleIndexCollector : public osg::TriangleIndexFunctor<IndexSink>
+{
+public:
+    unsigned int numVertices = 0;
+    CollectStats* stats = nullptr;
+
+    void drawArrays(GLenum mode, GLint first, GLsizei count) override
+    {
+        if (count <= 0) return;
+        // The functor reads `first` as unsigned, so a negative one would wrap to huge indices.
+        const unsigned int start = static_cast<unsigned int>(first);
+        if (first < 0 || start >= numVertices)
+        {
+            ++stats->vertexRunsClipped;
+            return;
+        }
+        // A triangle whose indices are all valid starts at most three vertices before the
+        // array's end (a quad spans four), so this reach keeps every one of them.
+        const std::uint64_t reach = std::uint64_t(numVertices - start) + 3;
+        if (std::uint64_t(count) > reach)
+        {
+            ++stats->vertexRunsClipped;
+            count = static_cast<GLsizei>(reach);
+        }
+        osg::TriangleIndexFunctor<IndexSink>::drawArrays(mode, first, count);
+    }
+};
 
 bool isPointOrLineMode(GLenum mode)
 {
@@ -85,6 +115,9 @@ std::vector<IndexedTriangle> collectTriangleIndices(const osg::Geometry& geometr
     std::vector<IndexedTriangle> triangles;
     TriangleIndexCollector collector;
     collector.triangles = &triangles;
+    collector.stats = &stats;
+    const osg::Array* vertices = geometry.getVertexArray();
+    collector.numVertices = vertices ? vertices->getNumElements() : 0;
 
     for (unsigned int i = 0; i < geometry.getNumPrimitiveSets(); ++i)
     {

@@ -169,6 +169,21 @@ int main()
         CHECK_EQ(scene.stats.trianglesDroppedBadIndex, 1u);
     }
 
+    // Vertex runs far past the vertex array are clipped, not enumerated: a count near 2^31
+    // gives the two triangles the six vertices hold, a negative first nothing (no wrap-around
+    // to indices 0, 1, 2), and one reaching a little past the end its complete quad.
+    {
+        osg::ref_ptr<osg::Geometry> huge =
+            geometryWith(new osg::DrawArrays(GL_TRIANGLES, 0, 0x7fffffff), 6);
+        huge->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLE_FAN, -3, 60));
+        osg::ref_ptr<osg::DrawArrayLengths> lengths = new osg::DrawArrayLengths(GL_QUADS, 2);
+        lengths->push_back(0x7ffffff0);
+        huge->addPrimitiveSet(lengths.get());
+        const osgrt::CollectedScene scene = collect(huge.get());
+        CHECK_EQ(scene.triangleCount(), 4u);
+        CHECK_EQ(scene.stats.vertexRunsClipped, 3u);
+    }
+
     // Adjacency and patches have no triangles for the fixed pipeline: counted as unsupported.
     {
         osg::ref_ptr<osg::Geometry> patches =
