@@ -93,6 +93,17 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 
 add_compile_options(-Wall -Wextra)
 
+# Sanitizers for the project's own targets (CMakePresets.json: `asan`, `fuzz`). The OSG fork is
+# a separate build and stays uninstrumented: ASan still sees the project's heap misuse and
+# intercepts the fork's malloc/free, but not out-of-bounds accesses inside OSG itself.
+set(OSGRT_SANITIZE "" CACHE STRING
+  "Comma-separated -fsanitize= list for the project's targets, e.g. address,undefined")
+if(OSGRT_SANITIZE)
+  add_compile_options(-fsanitize=${OSGRT_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${OSGRT_SANITIZE})
+endif()
+
 configure_file(tools/osgrt-env.sh.in "${CMAKE_BINARY_DIR}/osgrt-env.sh" @ONLY)
 
 enable_testing()

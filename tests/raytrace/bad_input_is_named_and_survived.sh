@@ -40,6 +40,12 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 expect=$(dirname "$0")/../gl/expect_failure.sh
 viewer=${OSGRT_OSG_PREFIX:?OSGRT_OSG_PREFIX must name the fork}/bin/osgviewer
+# A sanitized build's osgdb_raytrace needs the ASan runtime loaded first into the fork's
+# uninstrumented osgviewer (OSGRT_SANITIZER_PRELOAD, tests/CMakeLists.txt); leak checking stays
+# off there, since what osgviewer, X11 and Mesa leave allocated at exit is not the plugin's.
+viewer_env=""
+[ -z "${OSGRT_SANITIZER_PRELOAD:-}" ] ||
+    viewer_env="LD_PRELOAD=$OSGRT_SANITIZER_PRELOAD ASAN_OPTIONS=detect_leaks=0"
 size=160x120
 background=0.2,0.2,0.4 # osgViewer's clear colour
 status=0
@@ -58,7 +64,8 @@ crash_free() {
 # "No data loaded" and exits 1 before it opens a window, so no display is needed.
 viewer_refuses() {
     code=0
-    (cd "$work" && DISPLAY= exec timeout 60 "$viewer" "$2") >"$work/viewer.log" 2>&1 || code=$?
+    (cd "$work" && DISPLAY= exec timeout 60 env $viewer_env "$viewer" "$2") >"$work/viewer.log" 2>&1 ||
+        code=$?
     echo "osgviewer $2: exit status $code"
     sed 's/^/  /' "$work/viewer.log"
     crash_free $code

@@ -21,6 +21,12 @@ set -eu
 render=$1 reference=$2 masked=$3 stats=$4 scenes=$5
 prefix=${OSGRT_OSG_PREFIX:?OSGRT_OSG_PREFIX must name the fork}
 viewer=$prefix/bin/osgviewer
+# A sanitized build's osgdb_raytrace needs the ASan runtime loaded first into the fork's
+# uninstrumented osgviewer (OSGRT_SANITIZER_PRELOAD, tests/CMakeLists.txt); leak checking stays
+# off there, since what osgviewer, X11 and Mesa leave allocated at exit is not the plugin's.
+viewer_env=""
+[ -z "${OSGRT_SANITIZER_PRELOAD:-}" ] ||
+    viewer_env="LD_PRELOAD=$OSGRT_SANITIZER_PRELOAD ASAN_OPTIONS=detect_leaks=0"
 scene=$scenes/default.osgt
 size=320x240
 tolerance=0.0064
@@ -70,7 +76,7 @@ viewer_failed() {
 # start_viewer FILE NAME: osgviewer FILE, screenshots to $work/NAME_0_<n>.exr; sets $window.
 start_viewer() {
     (cd "$work" && OSG_SCREEN_CAPTURE_FILE="$work/$2.exr" OSG_NOTIFY_LEVEL=NOTICE \
-        exec timeout $cap_s "$viewer" --window 0 0 320 240 "$1") >"$work/viewer.log" 2>&1 &
+        exec timeout $cap_s env $viewer_env "$viewer" --window 0 0 320 240 "$1") >"$work/viewer.log" 2>&1 &
     viewer_pid=$!
     window="" n=0
     while [ -z "$window" ]; do
