@@ -103,6 +103,16 @@ if(OSGRT_SANITIZE)
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=${OSGRT_SANITIZE})
 endif()
+option(OSGRT_BUILD_FUZZERS
+  "Build the libFuzzer targets in fuzz/ (needs clang; see fuzz/README.md). Without it the same targets are built as corpus replayers for CTest"
+  OFF)
+if(OSGRT_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "OSGRT_BUILD_FUZZERS needs clang (libFuzzer): configure with the `fuzz` preset")
+  endif()
+  # Coverage instrumentation for everything the fuzz targets reach in the project's code.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 configure_file(tools/osgrt-env.sh.in "${CMAKE_BINARY_DIR}/osgrt-env.sh" @ONLY)
 
@@ -113,3 +123,4 @@ add_subdirectory(apps)
 add_subdirectory(scenes/generator)
 add_subdirectory(plugin)
 add_subdirectory(tests)
+add_subdirectory(fuzz)

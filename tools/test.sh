@@ -1,9 +1,32 @@
 #!/bin/sh
-# README command 2: build if needed, then run every test.
+# README command 2: build if needed, then run every test, in three stages:
+#   1. the normal build in build/ and its CTest suite;
+#   2. the same targets and tests under ASan and UBSan in build-asan/ (CMakePresets.json `asan`);
+#      OSGRT_ASAN=0 skips it;
+#   3. the bounded fuzz run (tools/run-fuzz.sh, clang, build-fuzz/); OSGRT_FUZZ=0 skips it.
 set -eu
 repo=$(cd "$(dirname "$0")/.." && pwd)
 build=${OSGRT_BUILD_DIR:-$repo/build}
+jobs=${OSGRT_TEST_JOBS:-2}
 
 sh "$repo/tools/configure-and-build.sh"
-cd "$build"
-ctest --output-on-failure --parallel "${OSGRT_TEST_JOBS:-2}"
+(cd "$build" && ctest --output-on-failure --parallel "$jobs")
+
+if [ "${OSGRT_ASAN:-1}" != 0 ]; then
+    start=$(date +%s)
+    cd "$repo"
+    [ -f build-asan/CMakeCache.txt ] || cmake --preset asan
+    cmake --build --preset asan
+    ctest --preset asan --parallel "$jobs"
+    echo "test: sanitized build and tests took $(($(date +%s) - start)) s"
+else
+    echo "test: OSGRT_ASAN=0: sanitized stage skipped"
+fi
+
+if [ "${OSGRT_FUZZ:-1}" != 0 ]; then
+    start=$(date +%s)
+    sh "$repo/tools/run-fuzz.sh"
+    echo "test: fuzz stage took $(($(date +%s) - start)) s"
+else
+    echo "test: OSGRT_FUZZ=0: fuzz stage skipped"
+fi
