@@ -14,14 +14,15 @@ set(OSGRT_TEST_ENVIRONMENT
 # the leaks tools/sanitizers/lsan.supp explains. OSGRT_SANITIZER_PRELOAD is the runtime a test
 # must LD_PRELOAD into an uninstrumented program (the fork's osgviewer) that loads the
 # instrumented osgdb_raytrace; it is empty in a normal build.
+set(OSGRT_SANITIZER_PRELOAD "")
 if(OSGRT_SANITIZE)
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
-    OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    OUTPUT_VARIABLE OSGRT_SANITIZER_PRELOAD OUTPUT_STRIP_TRAILING_WHITESPACE)
   list(APPEND OSGRT_TEST_ENVIRONMENT
     "ASAN_OPTIONS=abort_on_error=0:detect_leaks=1:strict_string_checks=1:check_initialization_order=1"
     "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tools/sanitizers/lsan.supp:print_suppressions=0"
     "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
-    "OSGRT_SANITIZER_PRELOAD=${asan_runtime}")
+    "OSGRT_SANITIZER_PRELOAD=${OSGRT_SANITIZER_PRELOAD}")
 endif()
 if(OSGRT_HAVE_FORK)
   list(APPEND OSGRT_TEST_ENVIRONMENT "PATH=${OSGRT_OSG_BINDIR}:$ENV{PATH}")

@@ -156,4 +156,11 @@ if(EXISTS "${glvnd_libgl}")
     "${lit_quad}" --png "${work}/never-written.png")
   set_property(TEST osgrt_render_refuses_gl_calls_not_reaching_osmesa APPEND PROPERTY
     ENVIRONMENT "LD_PRELOAD=${glvnd_libgl}")
+  if(OSGRT_SANITIZER_PRELOAD)
+    # The ASan runtime must come first, and the preload reaches the test's shell too, whose
+    # leaks at exit are not the project's: leak checking off for this one test.
+    set_property(TEST osgrt_render_refuses_gl_calls_not_reaching_osmesa APPEND PROPERTY
+      ENVIRONMENT "LD_PRELOAD=${OSGRT_SANITIZER_PRELOAD} ${glvnd_libgl}"
+                  "ASAN_OPTIONS=detect_leaks=0")
+  endif()
 endif()
