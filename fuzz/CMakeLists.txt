@@ -10,11 +10,7 @@ target_include_directories(osgrt_fuzz_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(osgrt_fuzz_support PUBLIC osgRaytrace::options osgRaytrace::pack
                                                 osgRaytrace::collect osgRaytrace::osg)
 
-set(fuzz_targets options_parser scene_graph osgt_reader osgb_reader)
-# The BVH builder's target, once the builder (pack/BvhBuilder.h) is part of the tree.
-if(EXISTS "${PROJECT_SOURCE_DIR}/plugin/pack/BvhBuilder.h")
-  list(APPEND fuzz_targets bvh_builder)
-endif()
+set(fuzz_targets options_parser scene_graph bvh_builder osgt_reader osgb_reader)
 
 add_custom_target(osgrt_fuzzers)
 foreach(target IN LISTS fuzz_targets)

@@ -14,8 +14,7 @@ set -eu
 repo=$(cd "$(dirname "$0")/.." && pwd)
 build=$repo/build-fuzz
 seconds=${OSGRT_FUZZ_SECONDS:-60}
-default_targets="options_parser scene_graph"
-[ ! -f "$repo/plugin/pack/BvhBuilder.h" ] || default_targets="$default_targets bvh_builder"
+default_targets="options_parser scene_graph bvh_builder"
 targets=${OSGRT_FUZZ_TARGETS:-$default_targets}
 
 sh "$repo/tools/install-deps.sh"

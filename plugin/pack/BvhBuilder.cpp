@@ -17,6 +17,22 @@ double surfaceArea(const osg::BoundingBoxd& box)
     return 2.0 * (size.x() * size.y() + size.y() * size.z() + size.z() * size.x());
 }
 
+/// The bin (0 .. binCount - 1) of a centroid coordinate in [low, low + extent]. Divides by the
+/// extent instead of multiplying by binCount / extent: for a denormal extent that quotient is
+/// infinite, and converting it (or the NaN it makes at 0) to int is undefined.
+int binOf(double coordinate, double low, double extent, int binCount)
+{
+    const double relative = (coordinate - low) / extent;
+    if (!(relative > 0.0)) return 0; // also a NaN coordinate
+    return std::min(binCount - 1, int(std::min(relative, 1.0) * binCount));
+}
+
+/// True when the centroids' spread along an axis can be binned: positive and finite.
+bool binnable(double extent)
+{
+    return extent > 0.0 && std::isfinite(extent);
+}
+
 struct Builder
 {
     const std::vector<osg::BoundingBoxd>& boxes;
@@ -27,7 +43,8 @@ struct Builder
     struct Split
     {
         int axis = -1;
-        double position = 0.0;
+        /// Primitives in bins below this one go left.
+        int bin = 0;
         double cost = std::numeric_limits<double>::infinity();
     };
 
@@ -44,15 +61,14 @@ struct Builder
         {
             const double low = bounds._min[axis];
             const double extent = bounds._max[axis] - low;
-            if (!(extent > 0.0)) continue;
+            if (!binnable(extent)) continue;
             std::fill(counts.begin(), counts.end(), 0);
             std::fill(binBoxes.begin(), binBoxes.end(), osg::BoundingBoxd());
-            const double scale = binCount / extent;
             for (int i = begin; i < end; ++i)
             {
                 const int primitive = bvh.order[std::size_t(i)];
-                const int bin = std::min(
-                    binCount - 1, int((centroids[std::size_t(primitive)][axis] - low) * scale));
+                const int bin =
+                    binOf(centroids[std::size_t(primitive)][axis], low, extent, binCount);
                 ++counts[std::size_t(bin)];
                 binBoxes[std::size_t(bin)].expandBy(boxes[std::size_t(primitive)]);
             }
@@ -76,7 +92,7 @@ struct Builder
                 if (cost < best.cost)
                 {
                     best.axis = axis;
-                    best.position = low + (b + 1) / scale;
+                    best.bin = b + 1;
                     best.cost = cost;
                 }
             }
@@ -105,8 +121,7 @@ struct Builder
             // The same bin arithmetic as bestSplit, so the partition matches the costed split.
             const int binCount = std::max(2, settings.bins);
             const double low = centroidBounds._min[split.axis];
-            const double scale = binCount / (centroidBounds._max[split.axis] - low);
-            const int splitBin = int(std::lround((split.position - low) * scale));
+            const double extent = centroidBounds._max[split.axis] - low;
             const auto first = bvh.order.begin() + begin;
             middle =
                 begin + int(std::partition(first, bvh.order.begin() + end,
@@ -114,8 +129,7 @@ struct Builder
                                            {
                                                const double c =
                                                    centroids[std::size_t(primitive)][split.axis];
-                                               return std::min(binCount - 1,
-                                                               int((c - low) * scale)) < splitBin;
+                                               return binOf(c, low, extent, binCount) < split.bin;
                                            }) -
                             first);
             if (middle == begin || middle == end) middle = begin + count / 2;
