@@ -18,8 +18,10 @@ set(OSGRT_SANITIZER_PRELOAD "")
 if(OSGRT_SANITIZE)
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
     OUTPUT_VARIABLE OSGRT_SANITIZER_PRELOAD OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(OSGRT_ASAN_OPTIONS
+    "abort_on_error=0:detect_leaks=1:strict_string_checks=1:check_initialization_order=1")
   list(APPEND OSGRT_TEST_ENVIRONMENT
-    "ASAN_OPTIONS=abort_on_error=0:detect_leaks=1:strict_string_checks=1:check_initialization_order=1"
+    "ASAN_OPTIONS=${OSGRT_ASAN_OPTIONS}"
     "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tools/sanitizers/lsan.supp:print_suppressions=0"
     "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
     "OSGRT_SANITIZER_PRELOAD=${OSGRT_SANITIZER_PRELOAD}")

@@ -42,7 +42,7 @@ osgrt_add_test(NAME raytrace_threaded_viewers_probe_the_context
   NEEDS_FORK LABELS raytrace)
 osgrt_add_test(NAME raytrace_threaded_viewers_probe_the_context_over_the_limit
   COMMAND threaded_viewers_probe_the_context "${scenes}/default.osgt" --expect-off
-  ENVIRONMENT "LD_PRELOAD=$<TARGET_FILE:max_texture_buffer_size_shim>"
+  ENVIRONMENT "LD_PRELOAD=${OSGRT_SANITIZER_PRELOAD} $<TARGET_FILE:max_texture_buffer_size_shim>"
               "OSGRT_FAKE_MAX_TEXTURE_BUFFER_SIZE=4096"
   NEEDS_FORK LABELS raytrace)
 

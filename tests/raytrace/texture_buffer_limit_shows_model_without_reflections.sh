@@ -20,10 +20,14 @@ fail() {
 name=$(basename "$scene")
 warning="^osgdb_raytrace: .*$name: context: the packed scene does not fit this context: "
 
+# A sanitized build's runtime must come first in the preload list (OSGRT_SANITIZER_PRELOAD,
+# tests/CMakeLists.txt); it is empty otherwise.
+preload="${OSGRT_SANITIZER_PRELOAD:+$OSGRT_SANITIZER_PRELOAD }$shim"
+
 # limited LIMIT OUTPUT: renders SCENE.raytrace in a context reporting LIMIT texels, log in
 # $work/log; fails on a GL error (--strict) or when the shim did not take.
 limited() {
-    OSGRT_FAKE_MAX_TEXTURE_BUFFER_SIZE=$1 LD_PRELOAD=$shim \
+    OSGRT_FAKE_MAX_TEXTURE_BUFFER_SIZE=$1 LD_PRELOAD="$preload" \
         "$render" "$scene.raytrace" -o "$2" --size 160x120 --strict >"$work/log" 2>&1
     code=$?
     echo "limit $1: osgrt-render exit status $code"
@@ -67,7 +71,7 @@ limited $((largest - 1)) "$work/below-limit.exr"
 unset OSGRT_FAKE_MAX_TEXTURE_BUFFER_SIZE
 for extension in GL_NVX_gpu_memory_info GL_ATI_meminfo; do
     for kib in 100 1000000; do
-        OSGRT_FAKE_EXTENSION=$extension OSGRT_FAKE_FREE_VIDEO_MEMORY_KIB=$kib LD_PRELOAD=$shim \
+        OSGRT_FAKE_EXTENSION=$extension OSGRT_FAKE_FREE_VIDEO_MEMORY_KIB=$kib LD_PRELOAD="$preload" \
             "$render" "$scene.raytrace" -o "$work/memory.exr" --size 160x120 --strict \
             >"$work/log" 2>&1 || fail "osgrt-render failed with $extension at $kib KiB"
         echo "$extension reporting $kib KiB free:"
