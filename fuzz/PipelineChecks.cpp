@@ -2,6 +2,7 @@
 
 #include "FuzzCheck.h"
 
+#include <pack/InstanceTable.h>
 #include <pack/ScenePacker.h>
 
 #include <osg/Notify>
@@ -58,8 +59,38 @@ void checkPacked(const osgrt::CollectedScene& scene, const osgrt::PackedScene& p
             "one drawable record per collected drawable");
     require(std::size_t(packed.lightCount) == scene.lights.size(),
             "one light record per collected light");
-    require(std::size_t(packed.triangleCount) == scene.triangleCount(),
-            "every collected triangle is packed");
+    // Instances of one geometry share its stored triangles (GeometryInstancing.h), so the
+    // packed count is that of the distinct geometries, each stored once and whole.
+    const osgrt::InstanceTable& table = packed.instanceTable;
+    require(table.instances().size() == scene.drawables.size(), "one instance per drawable");
+    std::size_t storedTriangles = 0;
+    std::vector<int> instancesOf(table.geometries().size(), 0);
+    for (const osgrt::InstanceTable::Geometry& geometry : table.geometries())
+    {
+        const osgrt::GeometryPlan& plan = geometry.plan;
+        require(plan.representative < scene.drawables.size() && !plan.instances.empty(),
+                "every stored geometry has a collected representative");
+        require(plan.triangleCount == scene.drawables[plan.representative].triangleCount(),
+                "a stored geometry holds all its representative's triangles");
+        require(plan.firstTriangle >= 0 && std::size_t(plan.firstTriangle) + plan.triangleCount <=
+                                               std::size_t(packed.triangleCount),
+                "a stored geometry's triangles lie in the packed range");
+        storedTriangles += plan.triangleCount;
+    }
+    for (const osgrt::InstanceTable::Instance& instance : table.instances())
+    {
+        require(instance.geometry >= 0 && std::size_t(instance.geometry) < instancesOf.size(),
+                "every instance names a stored geometry");
+        ++instancesOf[std::size_t(instance.geometry)];
+    }
+    for (int count : instancesOf)
+        require(count > 0, "every stored geometry is used by an instance");
+    require(storedTriangles == std::size_t(packed.triangleCount),
+            "the stored geometries are all the packed triangles");
+    require(packed.triangleSource.size() == std::size_t(packed.triangleCount),
+            "every packed triangle names its collected source");
+    require(std::size_t(packed.triangleCount) <= scene.triangleCount(),
+            "instancing never packs more triangles than were collected");
     require(packed.drawableMaterial.size() == scene.drawables.size() &&
                 packed.drawableTexture.size() == scene.drawables.size(),
             "one material and texture index per drawable");
