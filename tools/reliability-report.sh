@@ -103,17 +103,24 @@ field() { # the text after "PREFIX" on the soak summary line, up to the next com
     echo
     echo "## Sanitizers"
     echo
-    presets=$repo/CMakePresets.json
-    if [ -f "$presets" ] && grep -q "fsanitize" "$presets"; then
-        echo "The \`fuzz\` preset builds with: \`$(grep -o '\-fsanitize=[a-z,]*' "$presets" | sort -u | tr '\n' ' ' | sed 's/ $//')\`;"
-        if [ -f "$summary" ]; then
-            echo "the fuzz targets above ran under them."
+    asan_cache=$repo/build-asan/CMakeCache.txt
+    asan_result=$repo/build-asan/ctest-output.txt
+    if [ -f "$asan_cache" ]; then
+        flags=$(sed -n 's/^OSGRT_SANITIZE:STRING=//p' "$asan_cache")
+        echo "The \`asan\` preset builds the project's own targets and tests with"
+        echo "\`-fsanitize=$flags\` (the OSG fork and Mesa are not instrumented; what the sanitized"
+        echo "run covers is in \`tools/sanitizers/README.md\`)."
+        if [ -f "$asan_result" ]; then
+            echo "Its last run (\`sh tools/test.sh\`, stage 2):"
+            echo "$(grep -Eo '[0-9]+% tests passed, [0-9]+ tests failed out of [0-9]+' "$asan_result" || echo 'no result')."
         else
-            echo "no sanitized run has been made in this tree."
+            echo "It has not been run in this tree (\`sh tools/test.sh\` runs it)."
         fi
     else
-        echo "No sanitizer build is configured in this tree."
+        echo "No sanitized build exists in this tree (\`sh tools/test.sh\` makes one in \`build-asan/\`)."
     fi
+    echo
+    echo "The fuzz targets are built by the \`fuzz\` preset (clang, \`-fsanitize=fuzzer,address,undefined\`)."
 } >"$out"
 echo "reliability-report: wrote $out"
 exit "$soak_status"

@@ -17,7 +17,11 @@ if [ "${OSGRT_ASAN:-1}" != 0 ]; then
     cd "$repo"
     [ -f build-asan/CMakeCache.txt ] || cmake --preset asan
     cmake --build --preset asan
-    ctest --preset asan --parallel "$jobs"
+    # Kept for tools/reliability-report.sh, which quotes the sanitized run's result.
+    status=0
+    ctest --preset asan --parallel "$jobs" >build-asan/ctest-output.txt 2>&1 || status=$?
+    cat build-asan/ctest-output.txt
+    [ "$status" -eq 0 ] || exit "$status"
     echo "test: sanitized build and tests took $(($(date +%s) - start)) s"
 else
     echo "test: OSGRT_ASAN=0: sanitized stage skipped"
