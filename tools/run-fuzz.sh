@@ -12,6 +12,9 @@
 # the default list, since OSG's own readers crash on hostile files within seconds (fuzz/README.md).
 set -eu
 repo=$(cd "$(dirname "$0")/.." && pwd)
+# ccache hits across clones and worktrees: paths below the repository are hashed relative to
+# it (the debug info then names the first clone's paths).
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$repo}" CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-true}"
 build=$repo/build-fuzz
 seconds=${OSGRT_FUZZ_SECONDS:-60}
 default_targets="options_parser scene_graph bvh_builder"

@@ -6,6 +6,9 @@
 #   3. the bounded fuzz run (tools/run-fuzz.sh, clang, build-fuzz/); OSGRT_FUZZ=0 skips it.
 set -eu
 repo=$(cd "$(dirname "$0")/.." && pwd)
+# ccache hits across clones and worktrees: paths below the repository are hashed relative to
+# it (the debug info then names the first clone's paths).
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$repo}" CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-true}"
 build=${OSGRT_BUILD_DIR:-$repo/build}
 jobs=${OSGRT_TEST_JOBS:-2}
 
