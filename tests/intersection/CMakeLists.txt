@@ -24,6 +24,15 @@ target_include_directories(osgrt_intersection_stability SYSTEM PRIVATE "${OSGRT_
 target_link_libraries(osgrt_intersection_stability PUBLIC
   osgRaytrace::headless osgRaytrace::shadersource osgRaytrace::pack
   PRIVATE "${OSGRT_GMPXX_LIBRARY}" "${OSGRT_GMP_LIBRARY}")
+# The cases hold the float coordinates the GPU gets, and directions are computed in double from
+# those floats, widened back: double(float(x)). GCC 12's basic-block vectorizer pairs such x and y
+# components into a vector narrowing and widening that value numbering then folds to x itself, so
+# an optimised build aimed rays from unrounded points and generated other cases than an -O1 or
+# sanitizer build (the self_intersection table rows changed with the build). Without that
+# vectorizer every build generates the cases the source describes.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(osgrt_intersection_stability PRIVATE -fno-tree-slp-vectorize)
+endif()
 
 add_executable(osgrt-stability main.cpp)
 target_link_libraries(osgrt-stability PRIVATE osgrt_intersection_stability)
