@@ -44,7 +44,7 @@ field() { # the text after "PREFIX" on the soak summary line, up to the next com
     echo "\`osgrt-soak scenes/animated-mirror.osgt.raytrace --frames $frames --reload-every 1000\`:"
     echo "a block moved by an AnimationPathCallback in front of a mirror, rendered headless at"
     echo "64x64; every 1000 frames the viewer's scene is replaced by a fresh \`readNodeFile\` of the"
-    echo "\`.raytrace\` file (the old scene released). It fails when, after the first 2 reloads,"
+    echo "\`.raytrace\` file (the old scene released). It fails when, after the first 4 reloads,"
     echo "resident memory grows by more than the bound or any GL object count grows."
     echo
     if [ "$soak_status" -eq 0 ]; then verdict=passed; else verdict="FAILED (exit status $soak_status)"; fi

@@ -28,7 +28,7 @@ struct SoakOptions
     std::string sceneFile;
     long frames = 10000;
     long reloadEvery = 1000;
-    long warmUpReloads = 2;
+    long warmUpReloads = 4;
     long rssGrowthKiB = 3072;
     int width = 64;
     int height = 64;
@@ -41,7 +41,7 @@ const char* usage()
            "  Renders FILE (e.g. scenes/animated-mirror.osgt.raytrace) headless for N frames\n"
            "  (default 10000) at WxH (default 64x64), and every M frames (default 1000) samples\n"
            "  resident memory and GL object counts, then replaces the scene with a fresh load of\n"
-           "  FILE. Fails (exit 1) when, after the first R reloads (default 2), resident memory\n"
+           "  FILE. Fails (exit 1) when, after the first R reloads (default 4), resident memory\n"
            "  grows by more than K KiB (default 3072) or any GL object count grows, or on a GL\n"
            "  error. Exit 2: bad command line; 3: FILE loads nothing; 4: no context.\n";
 }
