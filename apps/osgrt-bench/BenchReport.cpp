@@ -12,11 +12,7 @@ namespace osgrt::bench
 namespace
 {
 
-struct Column
-{
-    const char* name;
-    std::function<Cell(const BenchRow&)> value;
-};
+using Column = ReportColumn<BenchRow>;
 
 /// The one list of columns, in CSV order; JSON uses the same names.
 const std::vector<Column>& benchColumns()
@@ -88,52 +84,16 @@ double BenchRow::firstRaysPerSecond() const
 void writeCsv(std::ostream& out, const BenchEnvironment& environment,
               const std::vector<BenchRow>& rows)
 {
-    const auto fields = environmentFields(environment);
-    std::string header;
-    for (const Column& column : benchColumns())
-        header += (header.empty() ? "" : ",") + std::string(column.name);
-    for (const auto& field : fields)
-        header += std::string(",") + field.first;
-    out << header << "\n";
-    for (const BenchRow& row : rows)
-    {
-        std::string line;
-        for (const Column& column : benchColumns())
-            line += (line.empty() ? "" : ",") + csvField(column.value(row).csv());
-        for (const auto& field : fields)
-            line += "," + csvField(field.second);
-        out << line << "\n";
-    }
+    writeCsvTable(out, benchColumns(), rows, environmentFields(environment));
 }
 
 void writeJson(std::ostream& out, const BenchEnvironment& environment,
                const std::vector<BenchRow>& rows)
 {
-    out << "{\n  \"environment\": {";
-    bool first = true;
-    for (const auto& field : environmentFields(environment))
-    {
-        out << (first ? "\n" : ",\n") << "    " << jsonString(field.first) << ": "
-            << jsonString(field.second);
-        first = false;
-    }
-    out << "\n  },\n  \"rows\": [";
-    for (std::size_t r = 0; r < rows.size(); ++r)
-    {
-        out << (r ? ",\n" : "\n") << "    {";
-        bool firstCell = true;
-        for (const Column& column : benchColumns())
-        {
-            const Cell cell = column.value(rows[r]);
-            const std::string value = cell.kind == Cell::Text     ? jsonString(cell.text)
-                                      : cell.kind == Cell::Number ? cell.text
-                                                                  : std::string("null");
-            out << (firstCell ? "" : ", ") << jsonString(column.name) << ": " << value;
-            firstCell = false;
-        }
-        out << "}";
-    }
-    out << "\n  ]\n}\n";
+    writeJsonEnvironment(out, environmentFields(environment));
+    out << ",\n  \"rows\": ";
+    writeJsonRows(out, benchColumns(), rows);
+    out << "\n}\n";
 }
 
 } // namespace osgrt::bench

@@ -27,6 +27,19 @@ std::string jsonValue(const Cell& cell)
                                        : std::string("null");
 }
 
+void writeJsonEnvironment(std::ostream& out, const EnvironmentFields& environment)
+{
+    out << "{\n  \"environment\": {";
+    bool first = true;
+    for (const auto& field : environment)
+    {
+        out << (first ? "\n" : ",\n") << "    " << jsonString(field.first) << ": "
+            << jsonString(field.second);
+        first = false;
+    }
+    out << "\n  }";
+}
+
 std::string csvField(const std::string& value)
 {
     if (value.find_first_of(",\"\n") == std::string::npos) return value;

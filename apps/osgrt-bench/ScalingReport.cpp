@@ -11,11 +11,7 @@ namespace osgrt::bench
 namespace
 {
 
-struct ScalingColumn
-{
-    const char* name;
-    std::function<Cell(const ScalingRow&)> value;
-};
+using ScalingColumn = ReportColumn<ScalingRow>;
 
 /// The one list of columns, in CSV order; JSON uses the same names.
 const std::vector<ScalingColumn>& scalingColumns()
@@ -130,52 +126,19 @@ ScalingRatios computeScalingRatios(const std::vector<ScalingRow>& rows)
 void writeScalingCsv(std::ostream& out, const BenchEnvironment& environment,
                      const std::vector<ScalingRow>& rows)
 {
-    const auto fields = environmentFields(environment);
-    std::string header;
-    for (const ScalingColumn& column : scalingColumns())
-        header += (header.empty() ? "" : ",") + std::string(column.name);
-    for (const auto& field : fields)
-        header += std::string(",") + field.first;
-    out << header << "\n";
-    for (const ScalingRow& row : rows)
-    {
-        std::string line;
-        for (const ScalingColumn& column : scalingColumns())
-            line += (line.empty() ? "" : ",") + csvField(column.value(row).csv());
-        for (const auto& field : fields)
-            line += "," + csvField(field.second);
-        out << line << "\n";
-    }
+    writeCsvTable(out, scalingColumns(), rows, environmentFields(environment));
 }
 
 void writeScalingJson(std::ostream& out, const BenchEnvironment& environment,
                       const BenchOptions& options, const std::vector<ScalingRow>& rows,
                       const ScalingRatios& ratios)
 {
-    out << "{\n  \"environment\": {";
-    bool first = true;
-    for (const auto& field : environmentFields(environment))
-    {
-        out << (first ? "\n" : ",\n") << "    " << jsonString(field.first) << ": "
-            << jsonString(field.second);
-        first = false;
-    }
-    out << "\n  },\n  \"width\": " << options.width << ",\n  \"height\": " << options.height
-        << ",\n  \"rows\": [";
-    for (std::size_t r = 0; r < rows.size(); ++r)
-    {
-        out << (r ? ",\n" : "\n") << "    {";
-        bool firstCell = true;
-        for (const ScalingColumn& column : scalingColumns())
-        {
-            out << (firstCell ? "" : ", ") << jsonString(column.name) << ": "
-                << jsonValue(column.value(rows[r]));
-            firstCell = false;
-        }
-        out << "}";
-    }
+    writeJsonEnvironment(out, environmentFields(environment));
+    out << ",\n  \"width\": " << options.width << ",\n  \"height\": " << options.height
+        << ",\n  \"rows\": ";
+    writeJsonRows(out, scalingColumns(), rows);
     auto ratio = [](double value) { return jsonValue(value > 0.0 ? number(value) : number(NAN)); };
-    out << "\n  ],\n  \"ratios\": {\n    \"largest_triangles\": " << ratios.largestTriangles
+    out << ",\n  \"ratios\": {\n    \"largest_triangles\": " << ratios.largestTriangles
         << ",\n    \"ten_thousand_triangles\": " << ratios.tenThousandTriangles
         << ",\n    \"bvh_speed_up_over_spheres\": " << ratio(ratios.bvhSpeedUpOverSpheres)
         << ",\n    \"bvh_largest_over_ten_thousand\": " << ratio(ratios.bvhLargestOverTenThousand)
