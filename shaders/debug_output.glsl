@@ -12,13 +12,20 @@ const int OSGRT_DEBUG_FIRST_HIT = 1;
 const int OSGRT_DEBUG_REFLECTION_ORIGIN = 2;
 
 /// How many rays traceReflection casts from this origin: the first and one per bounce, by the
-/// same continuation rule (a reflective hit below the depth limit reflects again).
-int reflectionRayCount(vec3 origin, vec3 direction)
+/// same continuation rule (a reflective hit below the depth limit reflects again). `firstHit` is
+/// the first ray's hit, valid when `hitSomething`.
+int reflectionRayCount(vec3 origin, vec3 direction, out RayHit firstHit, out bool hitSomething)
 {
+    hitSomething = false;
     for (int depth = 1; depth <= OSGRT_MAX_BOUNCES; ++depth)
     {
         RayHit hit;
         if (!closestHit(origin, direction, hit)) return depth;
+        if (depth == 1)
+        {
+            firstHit = hit;
+            hitSomething = true;
+        }
         vec3 geometricNormal;
         SurfacePoint point = surfaceAtHit(hit, origin, direction, geometricNormal);
         if (!(fetchDrawable(point.drawable).reflectionCoefficient > 0.0 && depth < osgrt_maxDepth))
@@ -38,12 +45,13 @@ int reflectionRayCount(vec3 origin, vec3 direction)
 ///   reflection-direction: the unit direction
 vec4 debugOutputValue(vec3 origin, vec3 direction)
 {
-    float rays = -float(reflectionRayCount(origin, direction));
+    RayHit hit;
+    bool hitSomething;
+    float rays = -float(reflectionRayCount(origin, direction, hit, hitSomething));
     if (osgrt_debugOutput == OSGRT_DEBUG_REFLECTION_ORIGIN)
         return vec4(origin + osgrt_sceneOrigin, rays);
     if (osgrt_debugOutput != OSGRT_DEBUG_FIRST_HIT) return vec4(direction, rays);
-    RayHit hit;
-    if (!closestHit(origin, direction, hit)) return vec4(-1.0, -1.0, -1.0, rays);
+    if (!hitSomething) return vec4(-1.0, -1.0, -1.0, rays);
     // The drawable is the instance hit; the BVH reordered its geometry's triangles, the source
     // index restores stage 1's numbering (instances of one geometry number them alike).
     return vec4(float(hit.drawable), float(fetchTriangleSource(hit.triangle)), hit.t, rays);
