@@ -7,10 +7,19 @@ if(NOT OSGRT_OSMESA_INCLUDE_DIR OR NOT OSGRT_OSMESA_LIBRARY)
   message(FATAL_ERROR "OSMesa not found (Debian: apt-get install libosmesa6-dev); osgrt_headless renders through it")
 endif()
 
-add_library(osgrt_headless STATIC
+# What every GL context of the tools shares, offscreen or in a window, and nothing tied to
+# OSMesa: GL info, counting OSG's GL error reports, the float read-back. A separate target so
+# that a windowed tool (osgrt-view) can link it without libOSMesa, which would come first in the
+# GL symbol lookup order and take the window's GL calls (see below).
+add_library(osgrt_glcommon STATIC
   FramebufferCapture.cpp
   GLErrorCounter.cpp
-  GLInfo.cpp
+  GLInfo.cpp)
+add_library(osgRaytrace::glcommon ALIAS osgrt_glcommon)
+target_include_directories(osgrt_glcommon PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(osgrt_glcommon PUBLIC osgRaytrace::glquery osgRaytrace::osg)
+
+add_library(osgrt_headless STATIC
   HeadlessViewer.cpp
   OSMesaGraphicsContext.cpp)
 add_library(osgRaytrace::headless ALIAS osgrt_headless)
@@ -30,5 +39,5 @@ target_link_libraries(osgrt_headless PUBLIC
   "-Wl,--push-state,--no-as-needed"
   "${OSGRT_OSMESA_LIBRARY}"
   "-Wl,--pop-state"
-  osgRaytrace::glquery
+  osgRaytrace::glcommon
   osgRaytrace::osg)
