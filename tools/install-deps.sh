@@ -18,6 +18,7 @@ PACKAGES="
   xvfb xauth xdotool x11-utils gdb clang-format binutils xz-utils git
   clang libclang-rt-14-dev llvm libembree-dev python3 python3-matplotlib python3-numpy python3-venv
   openimageio-tools chromium
+  libglfw3-dev weston
   libopenscenegraph-dev libopenscenegraph161 openscenegraph
 "
 
@@ -48,5 +49,18 @@ assert m.version("flip-evaluator") == "1.7"' 2>/dev/null; then
   if ! { /usr/bin/python3 -m venv "$flip_venv" &&
          "$flip_venv/bin/pip" install -q flip-evaluator==1.7 numpy==2.4.6; }; then
     echo "install-deps: WARNING: could not install flip-evaluator; reference.flip_* tests will fail" >&2
+  fi
+fi
+
+# GLFW's Wayland build for the osgrt-view Wayland tests (tests/view): Debian's libglfw3-wayland
+# ships the same libglfw.so.3 as the X11 build libglfw3-dev needs, so installing it would replace
+# the library the project links. Only the .deb is downloaded, into the project's cache, and the
+# tests unpack it with dpkg -x and load it through LD_LIBRARY_PATH.
+glfw_wayland_dir="$HOME/.cache/osgraytrace/glfw-wayland"
+if [ -z "$(ls "$glfw_wayland_dir"/libglfw3-wayland_*.deb 2>/dev/null)" ]; then
+  echo "install-deps: downloading libglfw3-wayland into $glfw_wayland_dir"
+  mkdir -p "$glfw_wayland_dir"
+  if ! (cd "$glfw_wayland_dir" && apt-get download -q libglfw3-wayland); then
+    echo "install-deps: WARNING: could not download libglfw3-wayland; view.wayland_* tests will fail" >&2
   fi
 fi

@@ -2,6 +2,7 @@
 set(tools
   "osgrt-render=$<TARGET_FILE:osgrt-render>:--frames:scene.osgt"
   "osgrt-soak=$<TARGET_FILE:osgrt-soak>:--frames:scene.osgt"
+  "osgrt-view=$<TARGET_FILE:osgrt-view>:--samples:scene.osgt"
   "osgrt-stability=$<TARGET_FILE:osgrt-stability>:--family/text")
 if(TARGET osgrt-reference)
   list(APPEND tools

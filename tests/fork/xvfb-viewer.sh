@@ -13,7 +13,8 @@
 # first 'c', sent as soon as the window was visible, was lost in 13 of 30 runs.)
 #
 # The caller sets `work` (a directory for the logs), `xv_dir` and `set -eu`, and calls
-# xv_cleanup on exit. Then:
+# xv_cleanup on exit; `xv_class` names the viewer's X11 window class when it is not osgViewer's
+# (osgrt-view's GLFW window is class osgrt-view). Then:
 #   xv_require_tools                     exit 77 (skipped) when Xvfb, xdotool, ... is missing
 #   xv_start_xvfb CAP_S                  a server capped at CAP_S seconds; exports DISPLAY
 #   xv_start_viewer LOG DIR CAP_S CMD... CMD in DIR (output to LOG), capped at CAP_S seconds
@@ -34,6 +35,7 @@ xv_viewer_pid=""
 xv_viewer_log=""
 xv_window=""
 xv_found=""
+xv_class=${xv_class:-osgViewer}
 
 xv_elapsed() { awk -v a="$xv_t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }'; }
 xv_say() { echo "[$(xv_elapsed) s] $*"; }
@@ -87,8 +89,8 @@ xv_fail() {
     echo "Xvfb: pid $xv_xvfb_pid running on ${DISPLAY:-(no display yet)}"
     if [ -n "${DISPLAY:-}" ]; then
       echo "input focus: $(xdotool getwindowfocus 2>&1 | tr '\n' ' ')"
-      echo "osgViewer windows: $(xdotool search --class osgViewer 2>&1 | tr '\n' ' ')"
-      echo "  of them mapped: $(xdotool search --onlyvisible --class osgViewer 2>&1 | tr '\n' ' ')"
+      echo "$xv_class windows: $(xdotool search --class "$xv_class" 2>&1 | tr '\n' ' ')"
+      echo "  of them mapped: $(xdotool search --onlyvisible --class "$xv_class" 2>&1 | tr '\n' ' ')"
       echo "top-level windows:"
       xwininfo -root -children 2>&1 | sed -n '/child/,$p' | sed 's/^/  /'
       [ -z "$xv_window" ] ||
@@ -144,7 +146,7 @@ xv_wait_drawn() {
   while [ -z "$xv_window" ]; do
     xv_viewer_running || xv_fail "the viewer exited before its window was mapped"
     if xv_past "$end"; then xv_fail "no viewer window mapped within $1 s"; fi
-    xv_window=$(xdotool search --onlyvisible --class osgViewer 2>>"$work/xdotool.log" |
+    xv_window=$(xdotool search --onlyvisible --class "$xv_class" 2>>"$work/xdotool.log" |
       head -n 1) || true
     [ -n "$xv_window" ] || sleep 0.1
   done

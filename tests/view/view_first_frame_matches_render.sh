@@ -1,0 +1,45 @@
+#!/bin/sh
+# osgrt-view --screenshot on a private Xvfb server: the first frame of each scene, read from the
+# RGBA8 window as GL_FLOAT and written as EXR, equals osgrt-render --home of the same file and
+# size (float OSMesa buffer) within 2/255: the 8-bit rounding of the raytrace's two passes
+# (measured at most 0.00586, 1.5/255). Also: zero GL errors with --strict, and --frames 3
+# works.
+# Usage: view_first_frame_matches_render.sh (environment as CTest gives it)
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+source_dir=${OSGRT_SOURCE_DIR:-$(cd "$here/../.." && pwd)}
+bin=${OSGRT_BINARY_DIR:?}/bin
+threshold=0.00784
+
+work=$(mktemp -d "${TMPDIR:-/tmp}/osgrt-view-first.XXXXXX")
+xv_dir="$source_dir/tests/fork"
+. "$xv_dir/xvfb-viewer.sh"
+xv_require_tools
+trap 'xv_cleanup; rm -rf "$work"' EXIT
+trap 'exit 1' INT TERM HUP
+xv_start_xvfb 100
+
+status=0
+for spec in default.osgt.raytrace:320x240:1 cornell-box.osgt.raytrace:200x150:3 lit-quad.osgt:160x120:1; do
+  scene=${spec%%:*}
+  rest=${spec#*:}
+  size=${rest%%:*}
+  frames=${rest#*:}
+  name=${scene%%.*}
+  timeout 60 "$bin/osgrt-view" "$source_dir/scenes/$scene" --size "$size" --strict \
+    --screenshot "$work/$name-view.exr" --frames "$frames" >"$work/view.log" 2>&1 ||
+    { cat "$work/view.log"; xv_fail "osgrt-view $scene failed"; }
+  grep -q 'GL errors detected: 0$' "$work/view.log" || xv_fail "osgrt-view $scene: GL errors"
+  "$bin/osgrt-render" "$source_dir/scenes/$scene" --home --size "$size" \
+    -o "$work/$name-render.exr" >"$work/render.log" 2>&1 ||
+    { cat "$work/render.log"; xv_fail "osgrt-render $scene failed"; }
+  if "$bin/osgrt-diff" "$work/$name-render.exr" "$work/$name-view.exr" --fail $threshold \
+    >"$work/diff.out" 2>&1; then
+    echo "ok:   $scene $size, $frames frame(s): $(grep -o 'max-abs [^,]*' "$work/diff.out") <= $threshold"
+  else
+    cat "$work/diff.out"
+    echo "FAIL: $scene $size: osgrt-view's first frame differs from osgrt-render --home by more than $threshold"
+    status=1
+  fi
+done
+exit $status
