@@ -125,7 +125,7 @@ std::string GlfwWindow::describe() const
     return std::string("GLFW ") + glfwGetVersionString() + ", context through " +
            (api == GLFW_EGL_CONTEXT_API      ? "EGL"
             : api == GLFW_OSMESA_CONTEXT_API ? "OSMesa"
-                                             : "the native API (GLX on X11)");
+                                             : "the native API (GLX on X11, EGL on Wayland)");
 }
 
 } // namespace osgrt

@@ -20,3 +20,10 @@ foreach(case keys depth drag resize fullscreen)
     COMMAND sh "${here}/view-x11.sh" ${case}
     XVFB_VIEWER LABELS view TIMEOUT 120)
 endforeach()
+# Wayland: a private headless weston per test; they share nothing with Xvfb but the CPU, and
+# run one at a time with the Xvfb viewers for the same reason as those.
+foreach(case match scale2 fullscreen)
+  osgrt_add_test(NAME view_wayland_${case} NEEDS_FORK
+    COMMAND sh "${here}/view-wayland.sh" ${case}
+    XVFB_VIEWER LABELS view TIMEOUT 120)
+endforeach()
