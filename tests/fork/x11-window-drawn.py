@@ -4,12 +4,15 @@
 black (GraphicsWindowX11 creates it with background pixel 0) and every frame clears it to a
 colour, so one non-black pixel means the viewer has swapped a frame into it.
 
-usage: x11-window-drawn.py WINDOW
+usage: x11-window-drawn.py WINDOW [--hash]
 Prints "WINDOW WxH: N of M pixels drawn". Exit status: 0 a frame is shown; 1 the window is
-still black; 2 the window cannot be read (no display, no such window, not viewable yet)."""
+still black; 2 the window cannot be read (no display, no such window, not viewable yet).
+With --hash it prints only a SHA-1 of the window's pixels (what tests wait on to see that an
+input changed the picture, or brought an earlier one back) and exits 0 if it could read them."""
 
 import ctypes
 import ctypes.util
+import hashlib
 import sys
 
 Z_PIXMAP = 2
@@ -36,8 +39,9 @@ class XImage(ctypes.Structure):
 
 
 def main():
-    if len(sys.argv) != 2:
-        print("usage: x11-window-drawn.py WINDOW", file=sys.stderr)
+    want_hash = sys.argv[2:] == ["--hash"]
+    if len(sys.argv) != 2 and not want_hash:
+        print("usage: x11-window-drawn.py WINDOW [--hash]", file=sys.stderr)
         return 2
     window = int(sys.argv[1], 0)
     name = ctypes.util.find_library("X11")
@@ -89,6 +93,12 @@ def main():
     # Only the depth's bits are colour: a 24-bit visual's 32-bit pixels carry an unused byte.
     colour_bits = (1 << img.depth) - 1
     order = "little" if img.byte_order == LSB_FIRST else "big"
+    if want_hash:
+        rows = hashlib.sha1()
+        for row in range(img.height):
+            rows.update(data[row * img.bytes_per_line:row * img.bytes_per_line + img.width * step])
+        print(rows.hexdigest())
+        return 0
     drawn = 0
     for row in range(img.height):
         line = data[row * img.bytes_per_line:row * img.bytes_per_line + img.width * step]

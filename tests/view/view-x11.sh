@@ -13,6 +13,10 @@
 #   drag        a left-button drag rotates the view; space brings the home view back
 #   resize      xdotool windowsize 400x300: the next screenshot is 400x300
 #   fullscreen  'f': the screenshot is the 800x600 screen; 'f' again: 320x240 again
+#   events      osgviewer's own handlers, seen in the window's pixels (XGetImage, so not through
+#               OSG's capture): 'h' shows help and 'h' hides it, 'w' twice (wireframe, points)
+#               and once more (filled again), the wheel zooms and space goes home, 's' shows
+#               stats, and Shift+s ('S') prints the stats report
 # Environment as CTest gives it (OSGRT_BINARY_DIR, OSGRT_SOURCE_DIR, OSG_LIBRARY_PATH).
 # Exit status: 0 passed, 1 failed, 77 a tool is missing.
 set -eu
@@ -106,7 +110,47 @@ xv_start_viewer "$work/viewer.log" "$work" $cap_s env OSG_SCREEN_CAPTURE_FILE="$
 xv_wait_drawn $window_wait_s
 wait_log $window_wait_s 'first frame shown'
 
+# window_hash: a hash of the window's pixels as the X server has them.
+window_hash() {
+  python3 "$xv_dir/x11-window-drawn.py" "$xv_window" --hash 2>>"$work/xdotool.log" || echo unreadable
+}
+# wait_picture SECONDS changed|equal HASH WHAT: the window's pixels come to differ from HASH
+# (changed) or to be HASH again (equal).
+wait_picture() {
+  end=$(xv_deadline "$1")
+  while :; do
+    now=$(window_hash)
+    if [ "$2" = changed ] && [ "$now" != "$3" ] && [ "$now" != unreadable ]; then break; fi
+    if [ "$2" = equal ] && [ "$now" = "$3" ]; then break; fi
+    xv_viewer_running || xv_fail "osgrt-view exited while waiting for $4"
+    if xv_past "$end"; then xv_fail "$4: the window's picture is not $2 within $1 s"; fi
+    sleep 0.1
+  done
+  xv_say "$4: the window's picture is $2"
+}
+
 case $case_name in
+events)
+  home=$(window_hash)
+  xv_keys h
+  wait_picture $shot_wait_s changed "$home" "'h' (help)"
+  xv_keys h
+  wait_picture $shot_wait_s equal "$home" "'h' again"
+  xv_keys w
+  wait_picture $shot_wait_s changed "$home" "'w' (wireframe)"
+  xv_keys w w
+  wait_picture $shot_wait_s equal "$home" "'w' 'w' (points, filled)"
+  out=$(xdotool mousemove --window "$xv_window" 160 120 click --window "$xv_window" 4 2>&1) ||
+    xv_fail "xdotool wheel failed: $out"
+  wait_picture $shot_wait_s changed "$home" "the wheel (zoom)"
+  xv_keys space
+  wait_picture $shot_wait_s equal "$home" "space (home)"
+  xv_keys s
+  wait_picture $shot_wait_s changed "$home" "'s' (stats)"
+  xv_keys shift+s
+  wait_log $shot_wait_s 'Stats report|[Ff]rame[Rr]ate|Event traversal'
+  xv_quit $exit_wait_s
+  ;;
 keys)
   shot; first=$shot
   plugin_key r mode=fixed-all
