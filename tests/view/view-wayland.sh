@@ -105,7 +105,9 @@ say "weston (pid $weston_pid) on $socket, output 800x600, scale $scale"
 
 # start_viewer ARGUMENT...: osgrt-view on the Wayland socket, X11 out of its reach.
 start_viewer() {
+  # shellcheck disable=SC2086 # OSGRT_VIEW_PRELOAD: see CMakeLists.txt; no blanks in it
   (cd "$work" && exec env -u DISPLAY WAYLAND_DISPLAY=$socket LD_LIBRARY_PATH="$glfw_dir" \
+    ${OSGRT_VIEW_PRELOAD:+LD_PRELOAD=$OSGRT_VIEW_PRELOAD} \
     OSG_SCREEN_CAPTURE_FILE="$work/shot.exr" timeout $cap_s "$bin/osgrt-view" "$@") \
     >"$work/viewer.log" 2>&1 &
   viewer_pid=$!

@@ -104,7 +104,9 @@ options=""
 
 xv_start_xvfb $cap_s
 # NOTICE: the plugin's key notices (and what GLErrorCounter forwards) reach the log.
-xv_start_viewer "$work/viewer.log" "$work" $cap_s env OSG_SCREEN_CAPTURE_FILE="$work/shot.exr" \
+# shellcheck disable=SC2086 # OSGRT_VIEW_PRELOAD: see CMakeLists.txt; no blanks in it
+xv_start_viewer "$work/viewer.log" "$work" $cap_s env ${OSGRT_VIEW_PRELOAD:+LD_PRELOAD=$OSGRT_VIEW_PRELOAD} \
+  OSG_SCREEN_CAPTURE_FILE="$work/shot.exr" \
   OSG_NOTIFY_LEVEL=NOTICE \
   "$bin/osgrt-view" --size 320x240 ${options:+-O "$options"} "$scene"
 xv_wait_drawn $window_wait_s
@@ -148,7 +150,7 @@ events)
   xv_keys s
   wait_picture $shot_wait_s changed "$home" "'s' (stats)"
   xv_keys shift+s
-  wait_log $shot_wait_s 'Stats report|[Ff]rame[Rr]ate|Event traversal'
+  wait_log $shot_wait_s 'Stats report'
   xv_quit $exit_wait_s
   ;;
 keys)

@@ -26,7 +26,8 @@ for spec in default.osgt.raytrace:320x240:1 cornell-box.osgt.raytrace:200x150:3 
   size=${rest%%:*}
   frames=${rest#*:}
   name=${scene%%.*}
-  timeout 60 "$bin/osgrt-view" "$source_dir/scenes/$scene" --size "$size" --strict \
+  # shellcheck disable=SC2086 # OSGRT_VIEW_PRELOAD: see CMakeLists.txt; no blanks in it
+  timeout 60 env ${OSGRT_VIEW_PRELOAD:+LD_PRELOAD=$OSGRT_VIEW_PRELOAD} "$bin/osgrt-view" "$source_dir/scenes/$scene" --size "$size" --strict \
     --screenshot "$work/$name-view.exr" --frames "$frames" >"$work/view.log" 2>&1 ||
     { cat "$work/view.log"; xv_fail "osgrt-view $scene failed"; }
   grep -q 'GL errors detected: 0$' "$work/view.log" || xv_fail "osgrt-view $scene: GL errors"

@@ -25,7 +25,8 @@ xv_require_tools
 trap 'xv_cleanup; rm -rf "$work"' EXIT
 trap 'exit 1' INT TERM HUP
 xv_start_xvfb 60
-timeout 50 "$view" "$source_dir/scenes/lit-quad.osgt" --size 64x48 --screenshot "$work/shot.exr" \
+# shellcheck disable=SC2086 # OSGRT_VIEW_PRELOAD: see CMakeLists.txt; no blanks in it
+timeout 50 env ${OSGRT_VIEW_PRELOAD:+LD_PRELOAD=$OSGRT_VIEW_PRELOAD} "$view" "$source_dir/scenes/lit-quad.osgt" --size 64x48 --screenshot "$work/shot.exr" \
   >"$work/view.log" 2>&1 || { cat "$work/view.log"; xv_fail "osgrt-view failed"; }
 cat "$work/view.log"
 status=0
