@@ -18,7 +18,7 @@ PACKAGES="
   xvfb xauth xdotool x11-utils gdb clang-format binutils xz-utils git
   clang libclang-rt-14-dev llvm libembree-dev python3 python3-matplotlib python3-numpy python3-venv
   openimageio-tools chromium
-  libglfw3-dev weston
+  libglfw3-dev weston python3-xlib
   libopenscenegraph-dev libopenscenegraph161 openscenegraph
 "
 

@@ -163,9 +163,13 @@ void GlfwEventBridge::onWindowSize(GLFWwindow* window, int, int)
     of(window).updateScale();
 }
 
+// Not closeWindow(): osgViewer answers CLOSE_WINDOW by closing the OSG window, which frees its
+// osg::State, and an embedded window stays "valid", so the next frame would render through the
+// freed state (a crash, seen in view_x11_close). QUIT_APPLICATION ends the viewer's loop instead,
+// and GLFW destroys the window after it.
 void GlfwEventBridge::onClose(GLFWwindow* window)
 {
-    of(window).queue().closeWindow();
+    of(window).queue().quitApplication();
 }
 
 void GlfwEventBridge::onDrop(GLFWwindow* window, int count, const char** paths)

@@ -34,7 +34,7 @@ osgrt_add_test(NAME view_first_frame_matches_render NEEDS_FORK
   COMMAND sh "${here}/view_first_frame_matches_render.sh"
   XVFB_VIEWER ENVIRONMENT ${view_env} LABELS view TIMEOUT 120)
 # 'c' screenshots need the fork's ScreenCaptureHandler (OSG_SCREEN_CAPTURE_FILE) and EXR writer.
-foreach(case keys depth drag resize fullscreen events)
+foreach(case keys depth drag resize fullscreen events drop close)
   osgrt_add_test(NAME view_x11_${case} NEEDS_FORK
     COMMAND sh "${here}/view-x11.sh" ${case}
     XVFB_VIEWER ENVIRONMENT ${view_env} LABELS view TIMEOUT 120)

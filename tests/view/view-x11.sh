@@ -13,6 +13,10 @@
 #   drag        a left-button drag rotates the view; space brings the home view back
 #   resize      xdotool windowsize 400x300: the next screenshot is 400x300
 #   fullscreen  'f': the screenshot is the 800x600 screen; 'f' again: 320x240 again
+#   drop        an XDND drop of cornell-box.osgt (x11-window-message.py) loads it with
+#               .raytrace appended: the picture equals osgrt-render --home of
+#               cornell-box.osgt.raytrace; a dropped file that does not exist leaves it
+#   close       WM_DELETE_WINDOW (the close button): the viewer exits 0
 #   events      osgviewer's own handlers, seen in the window's pixels (XGetImage, so not through
 #               OSG's capture): 'h' shows help and 'h' hides it, 'w' twice (wireframe, points)
 #               and once more (filled again), the wheel zooms and space goes home, 's' shows
@@ -44,6 +48,10 @@ xv_class=osgrt-view
 . "$xv_dir/xvfb-viewer.sh"
 xv_require_tools
 command -v iinfo >/dev/null 2>&1 || { echo "skipped: iinfo (openimageio-tools) missing"; exit 77; }
+# Debian's python3, for which python3-xlib is installed (another python3 may come first on PATH).
+xpython=/usr/bin/python3
+[ -x $xpython ] || xpython=python3
+$xpython -c 'import Xlib' 2>/dev/null || { echo "skipped: python3-xlib missing (tools/install-deps.sh)"; exit 77; }
 trap 'xv_cleanup; rm -rf "$work"' EXIT
 trap 'exit 1' INT TERM HUP
 
@@ -132,6 +140,36 @@ wait_picture() {
 }
 
 case $case_name in
+drop)
+  dropped="$source_dir/scenes/cornell-box.osgt"
+  out=$($xpython "$here/x11-window-message.py" drop "$xv_window" "$dropped" 2>&1) ||
+    xv_fail "the drop failed: $out"
+  xv_say "$out"
+  wait_log $shot_wait_s "loaded dropped $dropped.raytrace"
+  shot; after=$shot
+  out=$($xpython "$here/x11-window-message.py" drop "$xv_window" "$work/missing.osgt" 2>&1) ||
+    xv_fail "the second drop failed: $out"
+  wait_log $shot_wait_s "missing\.osgt\.raytrace.*the scene shown stays"
+  shot; kept=$shot
+  xv_quit $exit_wait_s
+  render "$work/cornell.exr" "$dropped.raytrace"
+  expect_same "$work/cornell.exr" "$after" "after the drop against osgrt-render of cornell-box.osgt.raytrace"
+  expect_same "$after" "$kept" "after the drop of a missing file"
+  ;;
+close)
+  out=$($xpython "$here/x11-window-message.py" close "$xv_window" 2>&1) || xv_fail "$out"
+  xv_say "$out"
+  end=$(xv_deadline $exit_wait_s)
+  while xv_viewer_running; do
+    if xv_past "$end"; then xv_fail "the viewer did not exit within $exit_wait_s s of WM_DELETE_WINDOW"; fi
+    sleep 0.1
+  done
+  status=0
+  wait "$xv_viewer_pid" || status=$?
+  xv_viewer_pid=""
+  [ $status -eq 0 ] || xv_fail "the viewer exited with status $status after WM_DELETE_WINDOW"
+  xv_say "the viewer exited 0 after WM_DELETE_WINDOW"
+  ;;
 events)
   home=$(window_hash)
   xv_keys h
