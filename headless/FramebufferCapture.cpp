@@ -45,10 +45,11 @@ osg::ref_ptr<osg::Image> captureFramebuffer(osg::Camera& camera, std::string& er
                  << " pending before the framebuffer read-back" << std::endl;
     }
 
-    // A camera rendering to an FBO may have left it bound; the window-system buffer is wanted.
+    // A camera rendering to an FBO may have left it bound; the context's own framebuffer is
+    // wanted: the window-system one (0), or the FBO a surfaceless context registered instead.
     const osg::GLExtensions* extensions = context->getState()->get<osg::GLExtensions>();
     if (extensions && extensions->glBindFramebuffer)
-        extensions->glBindFramebuffer(GL_READ_FRAMEBUFFER_EXT, 0);
+        extensions->glBindFramebuffer(GL_READ_FRAMEBUFFER_EXT, context->getDefaultFboId());
     glReadBuffer(camera.getReadBuffer() != GL_NONE ? camera.getReadBuffer() : GL_FRONT);
 
     glPixelStorei(GL_PACK_ALIGNMENT, 1);

@@ -7,7 +7,7 @@
 namespace osgrt
 {
 
-osg::ref_ptr<OSMesaGraphicsContext>
+osg::ref_ptr<HeadlessGraphicsContext>
 setUpHeadlessViewer(osgViewer::Viewer& viewer, const HeadlessSettings& settings, std::string& error)
 {
     osg::DisplaySettings* displaySettings = viewer.getDisplaySettings()
@@ -28,7 +28,7 @@ setUpHeadlessViewer(osgViewer::Viewer& viewer, const HeadlessSettings& settings,
     traits->stencil = 8;
     traits->glContextVersion = settings.glVersion;
 
-    osg::ref_ptr<OSMesaGraphicsContext> context = new OSMesaGraphicsContext(traits.get());
+    osg::ref_ptr<HeadlessGraphicsContext> context = createHeadlessGraphicsContext(traits.get());
     if (!context->valid())
     {
         error = context->getError();
@@ -52,8 +52,8 @@ setUpHeadlessViewer(osgViewer::Viewer& viewer, const HeadlessSettings& settings,
             camera->getProjectionMatrix() *= osg::Matrix::scale(1.0 / aspectRatioChange, 1.0, 1.0);
     }
     camera->setViewport(new osg::Viewport(0, 0, traits->width, traits->height));
-    camera->setDrawBuffer(GL_FRONT);
-    camera->setReadBuffer(GL_FRONT);
+    camera->setDrawBuffer(context->getRenderBuffer());
+    camera->setReadBuffer(context->getRenderBuffer());
 
     return context;
 }

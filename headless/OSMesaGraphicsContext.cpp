@@ -58,6 +58,11 @@ OSMesaGraphicsContext::OSMesaGraphicsContext(osg::GraphicsContext::Traits* trait
     }
 }
 
+std::string OSMesaGraphicsContext::describeBackend() const
+{
+    return "libOSMesa, a colour buffer in client memory";
+}
+
 OSMesaGraphicsContext::~OSMesaGraphicsContext()
 {
     close(true);
@@ -254,6 +259,17 @@ void OSMesaGraphicsContext::resizedImplementation(int x, int y, int width, int h
 
     // A current context would otherwise keep drawing into the freed buffer.
     if (OSMesaGetCurrentContext() == _context) bindBuffer();
+}
+
+} // namespace osgrt
+
+namespace osgrt
+{
+
+osg::ref_ptr<HeadlessGraphicsContext>
+createHeadlessGraphicsContext(osg::GraphicsContext::Traits* traits)
+{
+    return new OSMesaGraphicsContext(traits);
 }
 
 } // namespace osgrt

@@ -1,7 +1,7 @@
 #ifndef OSGRT_HEADLESS_OSMESAGRAPHICSCONTEXT_H
 #define OSGRT_HEADLESS_OSMESAGRAPHICSCONTEXT_H
 
-#include <osg/GraphicsContext>
+#include "headless/HeadlessGraphicsContext.h"
 
 #include <string>
 #include <vector>
@@ -22,7 +22,7 @@ namespace osgrt
  *
  * The colour buffer holds 32-bit floats where Mesa allows it, so glReadPixels returns the
  * unclamped, unquantised values the shaders wrote; otherwise it falls back to 8 bits.*/
-class OSMesaGraphicsContext : public osg::GraphicsContext
+class OSMesaGraphicsContext : public HeadlessGraphicsContext
 {
 public:
     explicit OSMesaGraphicsContext(osg::GraphicsContext::Traits* traits);
@@ -36,16 +36,14 @@ public:
 
     virtual bool valid() const { return _context != 0; }
 
-    /** Why the context could not be created or made current; empty when all went well.*/
-    const std::string& getError() const { return _error; }
-
     /** The OpenGL version requested from Mesa, as parsed from the traits.*/
     int getRequestedMajorVersion() const { return _requestedMajor; }
     int getRequestedMinorVersion() const { return _requestedMinor; }
 
-    /** GL_FLOAT when the colour buffer holds floats, GL_UNSIGNED_BYTE after a fallback, 0 before
-     * the first makeCurrent().*/
-    GLenum getColorBufferType() const { return _colorType; }
+    virtual GLenum getColorBufferType() const { return _colorType; }
+    virtual GLenum getRenderBuffer() const { return GL_FRONT; }
+    virtual const char* getBackendName() const { return "osmesa"; }
+    virtual std::string describeBackend() const;
 
     /** The OSMesa handle, e.g. to share objects with another OSMesaGraphicsContext.*/
     OSMesaContext getOSMesaContext() const { return _context; }
@@ -75,7 +73,6 @@ protected:
     int _requestedMajor;
     int _requestedMinor;
     bool _realized;
-    std::string _error;
 };
 
 } // namespace osgrt

@@ -14,7 +14,7 @@ PACKAGES="
   libgl-dev libgl1-mesa-dev libx11-dev libxext-dev libxrandr-dev libxinerama-dev
   zlib1g-dev libpng-dev libjpeg-dev libfreetype-dev libopenexr-dev libimath-dev
 
-  libosmesa6-dev libegl-dev libgmp-dev
+  libosmesa6-dev libegl-dev libegl-mesa0 libgmp-dev
   xvfb xauth xdotool x11-utils gdb clang-format binutils xz-utils git
   clang libclang-rt-14-dev llvm libembree-dev python3 python3-matplotlib python3-numpy python3-venv
   openimageio-tools chromium

@@ -116,9 +116,11 @@ std::string benchUsage()
          << methodNames()
          << "] [--options \"raytrace options\"]\n"
             "                   [--views views.txt] [--csv out.csv] [--json out.json]\n"
+            "                   [--backend auto|osmesa|egl]\n"
             "\n"
             "Measures speed against accuracy of the raytrace plugin's reflection pass. For each\n"
-            "scene and intersection method it renders N frames headless (OSMesa) and reports\n"
+            "scene and intersection method it renders N frames headless (OSMesa or EGL, see\n"
+            "osgrt-render --help on --backend) and reports\n"
             "the time to complete the frame and the reflection pass (glFinish fences; median,\n"
             "min, max; one untimed warm-up frame), the frame time of the scene without\n"
             ".raytrace, reflection rays per second (counted with the plugin's debug=first-hit\n"

@@ -20,8 +20,10 @@ target_compile_definitions(osgrt_bench PRIVATE
   OSGRT_BENCH_SCENE_FOLDER="${PROJECT_SOURCE_DIR}/scenes"
   OSGRT_BENCH_VIEWS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/scene-views.txt")
 target_include_directories(osgrt_bench PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-# osgRaytrace::headless first: it brings OSG after libOSMesa (see headless/CMakeLists.txt).
-target_link_libraries(osgrt_bench PUBLIC osgRaytrace::headless osgRaytrace::cli
+# No backend: the executable linking osgrt_bench brings one (osgRaytrace::headless or
+# osgRaytrace::headless_egl) and with it setUpHeadlessViewer() (see headless/CMakeLists.txt).
+target_link_libraries(osgrt_bench PUBLIC osgRaytrace::headless_backend osgRaytrace::headless_common
+                                         osgRaytrace::cli
                                          osgrt_reference_tracer osgRaytrace::graph)
 
 # The scaling measurement: the scaling scene's sizes against the Embree anchor.
@@ -32,10 +34,12 @@ if(TARGET osgrt_embree_anchor)
                                                    osgrt_scene_building osgRaytrace::pack)
 endif()
 
-add_executable(osgrt-bench main.cpp)
-target_link_libraries(osgrt-bench PRIVATE osgrt_bench)
+set(bench_libraries osgrt_bench)
 if(TARGET osgrt_bench_scaling)
-  target_link_libraries(osgrt-bench PRIVATE osgrt_bench_scaling)
-  target_compile_definitions(osgrt-bench PRIVATE OSGRT_BENCH_HAS_SCALING=1)
+  set(bench_libraries osgrt_bench_scaling)
 endif()
-install(TARGETS osgrt-bench RUNTIME DESTINATION "${OSGRT_INSTALL_BINDIR}")
+# osgrt-bench (the front, --backend), osgrt-bench-osmesa and osgrt-bench-egl.
+osgrt_add_headless_executable(NAME osgrt-bench INSTALL SOURCES main.cpp LINK ${bench_libraries})
+if(TARGET osgrt_bench_scaling)
+  target_compile_definitions(osgrt-bench_parts PRIVATE OSGRT_BENCH_HAS_SCALING=1)
+endif()

@@ -10,6 +10,7 @@
 #include <osgViewer/Viewer>
 
 #include <chrono>
+#include <iostream>
 
 namespace osgrt::bench
 {
@@ -35,7 +36,7 @@ RenderResult renderTimed(const RenderRequest& request)
     HeadlessSettings settings;
     settings.width = request.width;
     settings.height = request.height;
-    osg::ref_ptr<OSMesaGraphicsContext> context =
+    osg::ref_ptr<HeadlessGraphicsContext> context =
         setUpHeadlessViewer(viewer, settings, result.error);
     if (!context) return result;
     if (!request.homeCamera)
@@ -50,6 +51,14 @@ RenderResult renderTimed(const RenderRequest& request)
         return result;
     }
     result.gl = queryCurrentGLInfo();
+    // Once per run, as osgrt-render prints them: every render of a run uses the same backend.
+    static bool printed = false;
+    if (!printed)
+    {
+        printBackend(std::cout, "osgrt-bench", *context);
+        printGLInfo(std::cout, "osgrt-bench", result.gl);
+        printed = true;
+    }
     context->releaseContext();
 
     // Every frame at simulation time 0: animated scenes hold the pose the CPU reference is

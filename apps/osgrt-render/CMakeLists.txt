@@ -1,8 +1,5 @@
-add_executable(osgrt-render
-  ImageOutput.cpp
-  RenderOptions.cpp
-  main.cpp)
-# osgRaytrace::headless brings OSG after libOSMesa; naming osgRaytrace::osg first here would
-# undo that order (see headless/CMakeLists.txt).
-target_link_libraries(osgrt-render PRIVATE osgRaytrace::headless osgRaytrace::cli)
-install(TARGETS osgrt-render RUNTIME DESTINATION "${OSGRT_INSTALL_BINDIR}")
+# osgrt-render (the front, --backend), osgrt-render-osmesa and osgrt-render-egl: see
+# osgrt_add_headless_executable() in headless/CMakeLists.txt.
+osgrt_add_headless_executable(NAME osgrt-render NO_CONTEXT_EXIT 5 INSTALL
+  SOURCES ImageOutput.cpp RenderOptions.cpp main.cpp
+  LINK osgRaytrace::cli)

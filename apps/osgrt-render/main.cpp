@@ -47,7 +47,7 @@ int render(const osgrt::RenderOptions& options)
                         : osgrt::RENDER_SCENE_UNREADABLE,
                     loaded.error);
 
-    // Same order as osgviewer: manipulator, scene, then the window (here the OSMesa context).
+    // Same order as osgviewer: manipulator, scene, then the window (here the offscreen context).
     osgViewer::Viewer viewer;
     if (options.homeCamera) viewer.setCameraManipulator(new osgGA::TrackballManipulator);
     viewer.setSceneData(loaded.scene.get());
@@ -56,7 +56,7 @@ int render(const osgrt::RenderOptions& options)
     settings.width = options.width;
     settings.height = options.height;
     settings.glVersion = options.glVersion;
-    osg::ref_ptr<osgrt::OSMesaGraphicsContext> context =
+    osg::ref_ptr<osgrt::HeadlessGraphicsContext> context =
         osgrt::setUpHeadlessViewer(viewer, settings, error);
     if (!context)
         return fail(osgrt::RENDER_CONTEXT_FAILED,
@@ -69,6 +69,7 @@ int render(const osgrt::RenderOptions& options)
         return fail(osgrt::RENDER_CONTEXT_FAILED, "cannot use the offscreen OpenGL " +
                                                       options.glVersion +
                                                       " context: " + context->getError());
+    osgrt::printBackend(std::cout, program, *context);
     osgrt::printGLInfo(std::cout, program, osgrt::queryCurrentGLInfo());
     context->releaseContext();
     std::cout << program << ": colour buffer: "

@@ -1,3 +1,5 @@
-add_executable(osgrt-soak ResourceSample.cpp main.cpp)
-# osgRaytrace::headless brings OSG after libOSMesa (see headless/CMakeLists.txt).
-target_link_libraries(osgrt-soak PRIVATE osgRaytrace::headless osgRaytrace::cli)
+# osgrt-soak (the front, --backend), osgrt-soak-osmesa and osgrt-soak-egl: see
+# osgrt_add_headless_executable() in headless/CMakeLists.txt.
+osgrt_add_headless_executable(NAME osgrt-soak NO_CONTEXT_EXIT 4
+  SOURCES ResourceSample.cpp main.cpp
+  LINK osgRaytrace::cli)

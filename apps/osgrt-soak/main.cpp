@@ -38,7 +38,7 @@ struct SoakOptions
 const char* usage()
 {
     return "usage: osgrt-soak FILE [--frames N] [--reload-every M] [--warm-up R]\n"
-           "                  [--rss-growth-kib K] [--size WxH]\n"
+           "                  [--rss-growth-kib K] [--size WxH] [--backend auto|osmesa|egl]\n"
            "  Renders FILE (e.g. scenes/animated-mirror.osgt.raytrace) headless for N frames\n"
            "  (default 10000) at WxH (default 64x64), and every M frames (default 1000) samples\n"
            "  resident memory and GL object counts, then replaces the scene with a fresh load of\n"
@@ -128,7 +128,7 @@ int soak(const SoakOptions& options)
     settings.width = options.width;
     settings.height = options.height;
     std::string error;
-    osg::ref_ptr<osgrt::OSMesaGraphicsContext> context =
+    osg::ref_ptr<osgrt::HeadlessGraphicsContext> context =
         osgrt::setUpHeadlessViewer(viewer, settings, error);
     if (!context)
     {
@@ -143,6 +143,7 @@ int soak(const SoakOptions& options)
                   << std::endl;
         return 4;
     }
+    osgrt::printBackend(std::cout, program, *context);
     osgrt::printGLInfo(std::cout, program, osgrt::queryCurrentGLInfo());
     context->releaseContext();
 

@@ -4,8 +4,10 @@ set(lit_quad "${PROJECT_SOURCE_DIR}/scenes/lit-quad.osgt")
 set(work "${CMAKE_CURRENT_BINARY_DIR}/work")
 set(system_libosg "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libosg.so.161")
 
+# Either backend: the executable chooses (OSGRT_HEADLESS_BACKEND, headless/CMakeLists.txt).
 add_library(osgrt_test_full_viewport STATIC FullViewportViewer.cpp)
-target_link_libraries(osgrt_test_full_viewport PUBLIC osgRaytrace::headless)
+target_link_libraries(osgrt_test_full_viewport PUBLIC osgRaytrace::headless_backend
+                                                      osgRaytrace::headless_common)
 
 # Pixels of osg::Images, and their comparison by reference/image's metrics.
 add_library(osgrt_test_image_pixels STATIC ImagePixels.cpp)
@@ -22,6 +24,9 @@ target_link_libraries(osmesa_context_follows_resize PRIVATE osgrt_test_full_view
 
 add_executable(float_readback_keeps_values_outside_0_1 float_readback_keeps_values_outside_0_1.cpp)
 target_link_libraries(float_readback_keeps_values_outside_0_1 PRIVATE osgrt_test_full_viewport)
+# These three test OSMesa's context.
+set_target_properties(texture_buffer_no_gl_errors osmesa_context_follows_resize
+  float_readback_keeps_values_outside_0_1 PROPERTIES OSGRT_HEADLESS_BACKEND osgRaytrace::headless)
 
 add_executable(image_foreground_check image_foreground_check.cpp)
 target_link_libraries(image_foreground_check PRIVATE osgrt_test_image_pixels)
@@ -61,9 +66,38 @@ osgrt_add_test(NAME gl_texture_buffer_constants_upstream
 # --- osgrt-render renders through OSMesa and gets the lighting right -------------------------
 osgrt_add_test(NAME headless_renders_through_osmesa
   COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/headless_renders_through_osmesa.sh"
-    $<TARGET_FILE:osgrt-render> $<TARGET_FILE:image_foreground_check> "${lit_quad}"
+    $<TARGET_FILE:osgrt-render-osmesa> $<TARGET_FILE:image_foreground_check> "${lit_quad}"
     "${work}/headless"
   LABELS gl)
+
+# Each backend's GL calls reach its own library (osgrt-render-osmesa: libOSMesa, -egl: GLVND's
+# libGL and Mesa's EGL), by NEEDED entries and by the library LD_DEBUG binds glDrawArrays to.
+set(own_gl_command sh "${CMAKE_CURRENT_SOURCE_DIR}/headless_backends_reach_their_own_gl.sh"
+    $<TARGET_FILE:osgrt-render> $<TARGET_FILE:image_foreground_check> "${lit_quad}"
+    "${work}/own-gl")
+osgrt_add_test(NAME headless_backends_reach_their_own_gl COMMAND ${own_gl_command} LABELS gl)
+# With libOSMesa preloaded into the egl executable (the trap), the bindings must give it away;
+# on Mesa the pixels cannot: libOSMesa and Mesa's EGL share libglapi's dispatch.
+osgrt_add_mutation_test(NAME mutation.headless_backends_reach_their_own_gl.preload_osmesa
+  ENV "OSGRT_BACKEND_TEST_MUTATION=preload-osmesa"
+  EXPECT "^FAIL: --backend egl: libosg's glDrawArrays is bound to .*libOSMesa"
+         "^FAIL: --backend egl: the process loads libOSMesa"
+  REJECT "^FAIL: --backend osmesa"
+  COMMAND ${own_gl_command})
+
+# Both backends render the default scene, the cornell box and an animated pose alike
+# (osgrt-diff needs OpenEXR 3, like the reference renderer).
+if(TARGET osgrt-diff)
+  set(alike_command sh "${CMAKE_CURRENT_SOURCE_DIR}/headless_backends_render_alike.sh"
+      $<TARGET_FILE:osgrt-render> $<TARGET_FILE:osgrt-diff> "${PROJECT_SOURCE_DIR}/scenes"
+      "${work}/backends-alike")
+  osgrt_add_test(NAME headless_backends_render_alike COMMAND ${alike_command} NEEDS_FORK LABELS gl)
+  osgrt_add_mutation_test(NAME mutation.headless_backends_render_alike.egl_later_frame
+    ENV "OSGRT_BACKEND_TEST_MUTATION=egl-later-frame"
+    EXPECT "^FAIL: animated-shapes: egl differs from osmesa"
+    REJECT "^FAIL: (default|cornell-box):"
+    COMMAND ${alike_command} NEEDS_FORK)
+endif()
 
 osgrt_add_test(NAME lit_quad_matches_analytic_lighting NEEDS_FORK
   COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/lit_quad_matches_analytic_lighting.sh"
@@ -147,6 +181,23 @@ osgrt_render_failure_test(osgrt_render_rejects_negative_frame_time 2
 osgrt_render_failure_test(osgrt_render_reports_unavailable_gl_version 5
   "cannot create the offscreen OpenGL context: .*OpenGL 9\\.9 compatibility-profile"
   "${lit_quad}" --gl 9.9)
+osgrt_render_failure_test(osgrt_render_egl_reports_unavailable_gl_version 5
+  "cannot create the offscreen OpenGL context: eglCreateContext could not create an OpenGL 9\\.9 compatibility-profile"
+  "${lit_quad}" --gl 9.9 --backend egl)
+# Mesa's "FC" override makes it answer a compatibility-profile request with a core-profile
+# context, as a driver offering only the core profile would.
+osgrt_render_failure_test(osgrt_render_egl_refuses_core_profile_context 5
+  "cannot use the offscreen OpenGL 4\\.5 context: EGL gave a context without the compatibility profile .*fixed-function"
+  "${lit_quad}" --backend egl -o "${work}/never-written-core.exr")
+set_property(TEST osgrt_render_egl_refuses_core_profile_context APPEND PROPERTY
+  ENVIRONMENT "MESA_GL_VERSION_OVERRIDE=4.5FC")
+osgrt_render_failure_test(osgrt_render_rejects_unknown_backend 2
+  "^osgrt-render: --backend: 'vulkan' is not auto, osmesa or egl \\(see osgrt-render --help\\)$"
+  "${lit_quad}" --backend vulkan)
+osgrt_render_failure_test(osgrt_render_rejects_unknown_backend_variable 2
+  "^osgrt-render: OSGRT_BACKEND='gles' is not auto, osmesa or egl$" "${lit_quad}")
+set_property(TEST osgrt_render_rejects_unknown_backend_variable APPEND PROPERTY
+  ENVIRONMENT "OSGRT_BACKEND=gles")
 osgrt_render_failure_test(osgrt_render_strict_fails_on_gl_errors 8
   "--strict: OSG detected [1-9][0-9]* OpenGL error"
   "${CMAKE_CURRENT_SOURCE_DIR}/data/gl-error-quad.osgt" --strict)

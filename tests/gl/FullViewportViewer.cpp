@@ -3,13 +3,13 @@
 namespace osgrt::test
 {
 
-osg::ref_ptr<OSMesaGraphicsContext> setUpFullViewportViewer(osgViewer::Viewer& viewer, int width,
-                                                            int height, std::string& error)
+osg::ref_ptr<HeadlessGraphicsContext> setUpFullViewportViewer(osgViewer::Viewer& viewer, int width,
+                                                              int height, std::string& error)
 {
     HeadlessSettings settings;
     settings.width = width;
     settings.height = height;
-    osg::ref_ptr<OSMesaGraphicsContext> context = setUpHeadlessViewer(viewer, settings, error);
+    osg::ref_ptr<HeadlessGraphicsContext> context = setUpHeadlessViewer(viewer, settings, error);
     if (!context) return nullptr;
     osg::Camera* camera = viewer.getCamera();
     camera->setProjectionMatrixAsOrtho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0);

@@ -14,8 +14,8 @@ namespace osgrt::test
  * whole viewport (orthographic, identity view, fixed near/far), so a quad from (-1,-1) to (1,1)
  * puts exactly one fragment on every pixel. Returns null and sets error on failure; the viewer
  * is not yet realized.*/
-osg::ref_ptr<OSMesaGraphicsContext> setUpFullViewportViewer(osgViewer::Viewer& viewer, int width,
-                                                            int height, std::string& error);
+osg::ref_ptr<HeadlessGraphicsContext> setUpFullViewportViewer(osgViewer::Viewer& viewer, int width,
+                                                              int height, std::string& error);
 
 } // namespace osgrt::test
 

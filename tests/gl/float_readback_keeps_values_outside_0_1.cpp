@@ -42,7 +42,7 @@ int main()
     osgViewer::Viewer viewer;
     viewer.setSceneData(createQuadWritingUnclampedColour().get());
     std::string error;
-    osg::ref_ptr<osgrt::OSMesaGraphicsContext> context =
+    osg::ref_ptr<osgrt::HeadlessGraphicsContext> context =
         osgrt::test::setUpFullViewportViewer(viewer, 8, 8, error);
     if (!context)
     {

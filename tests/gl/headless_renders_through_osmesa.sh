@@ -1,8 +1,8 @@
 #!/bin/sh
-# headless_renders_through_osmesa.sh OSGRT_RENDER IMAGE_CHECK SCENE WORKDIR
+# headless_renders_through_osmesa.sh OSGRT_RENDER_OSMESA IMAGE_CHECK SCENE WORKDIR
 #
-# Renders SCENE with osgrt-render and checks that the frame really came from OSMesa: the GL
-# strings name Mesa's software rasteriser, the image has both the clear colour and lit geometry,
+# Renders SCENE with osgrt-render's OSMesa executable and checks that the frame really came
+# from OSMesa: the GL strings name Mesa's software rasteriser, the image has both the clear colour and lit geometry,
 # and libOSMesa is NEEDED before any OSG or GLVND library (see headless/CMakeLists.txt for why the
 # order decides whether anything is drawn at all).
 set -u

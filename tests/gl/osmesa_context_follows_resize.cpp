@@ -64,7 +64,7 @@ int main()
     osgViewer::Viewer viewer;
     viewer.setSceneData(createFlatQuad().get());
     std::string error;
-    osg::ref_ptr<osgrt::OSMesaGraphicsContext> context =
+    osg::ref_ptr<osgrt::HeadlessGraphicsContext> context =
         osgrt::test::setUpFullViewportViewer(viewer, 32, 8, error);
     if (!context)
     {

@@ -156,7 +156,7 @@ int main(int argc, char** argv)
     viewer.setSceneData(createTexelFetchQuad().get());
     // One fragment per pixel over the whole viewport, so gl_FragCoord.x picks the texel.
     std::string error;
-    osg::ref_ptr<osgrt::OSMesaGraphicsContext> context =
+    osg::ref_ptr<osgrt::HeadlessGraphicsContext> context =
         osgrt::test::setUpFullViewportViewer(viewer, imageWidth, imageHeight, error);
     if (!context)
     {

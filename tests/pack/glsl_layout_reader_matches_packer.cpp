@@ -395,7 +395,7 @@ int main(int argc, char** argv)
     osgrt::HeadlessSettings settings;
     settings.width = imageWidth;
     settings.height = queryEstimate / imageWidth;
-    osg::ref_ptr<osgrt::OSMesaGraphicsContext> context =
+    osg::ref_ptr<osgrt::HeadlessGraphicsContext> context =
         osgrt::setUpHeadlessViewer(viewer, settings, error);
     if (!context)
     {

@@ -1,5 +1,6 @@
 # Tests of the osgdb_raytrace plugin end to end (label "raytrace"): render through osgrt-render
-# on OSMesa and compare with the original model, with osgrt-reference, or with each other.
+# and compare with the original model, with osgrt-reference, or with each other. They render on
+# OSMesa here, and tools/test.sh runs the label again with OSGRT_BACKEND=egl (headless/).
 set(scenes "${PROJECT_SOURCE_DIR}/scenes")
 
 osgrt_add_test(NAME raytrace_bad_options_fail_with_message
@@ -35,8 +36,10 @@ osgrt_add_test(NAME raytrace_texture_buffer_limit_shows_model_without_reflection
   NEEDS_FORK LABELS raytrace)
 
 # The same probe in osgViewer's threaded models, reflections on and (shim preloaded) off.
-add_executable(threaded_viewers_probe_the_context threaded_viewers_probe_the_context.cpp)
-target_link_libraries(threaded_viewers_probe_the_context PRIVATE osgRaytrace::headless)
+# This and the other test programs below that render are built per backend behind a front
+# (osgrt_add_headless_executable, headless/CMakeLists.txt), so OSGRT_BACKEND picks it.
+osgrt_add_headless_executable(NAME threaded_viewers_probe_the_context
+  SOURCES threaded_viewers_probe_the_context.cpp)
 osgrt_add_test(NAME raytrace_threaded_viewers_probe_the_context
   COMMAND threaded_viewers_probe_the_context "${scenes}/default.osgt"
   NEEDS_FORK LABELS raytrace)
@@ -53,17 +56,16 @@ osgrt_add_test(NAME raytrace_runtime_keys_switch_settings
   NEEDS_FORK LABELS raytrace)
 
 # The values C++ and GLSL share: the plugin's uniforms against a compiled shader's constants.
-add_executable(shared_values_match_glsl shared_values_match_glsl.cpp)
-target_include_directories(shared_values_match_glsl PRIVATE "${PROJECT_SOURCE_DIR}/tests/gl")
-target_link_libraries(shared_values_match_glsl PRIVATE osgrt_test_full_viewport osgRaytrace::graph
-                                                       osgRaytrace::shadersource)
+osgrt_add_headless_executable(NAME shared_values_match_glsl SOURCES shared_values_match_glsl.cpp
+  LINK osgrt_test_full_viewport osgRaytrace::graph osgRaytrace::shadersource)
+target_include_directories(shared_values_match_glsl_parts PRIVATE "${PROJECT_SOURCE_DIR}/tests/gl")
 osgrt_add_test(NAME raytrace_shared_values_match_glsl
   COMMAND shared_values_match_glsl "${scenes}/default.osgt"
   NEEDS_FORK LABELS raytrace)
 
 # The uniform names and types the program declares against those the graph sets.
-add_executable(program_uniforms_match_graph program_uniforms_match_graph.cpp)
-target_link_libraries(program_uniforms_match_graph PRIVATE osgRaytrace::headless)
+osgrt_add_headless_executable(NAME program_uniforms_match_graph
+  SOURCES program_uniforms_match_graph.cpp)
 osgrt_add_test(NAME raytrace_program_uniforms_match_graph
   COMMAND program_uniforms_match_graph "${scenes}/default.osgt"
   NEEDS_FORK LABELS raytrace)
@@ -286,8 +288,8 @@ osgrt_add_test(NAME raytrace_osgviewer_shows_mirrors_under_xvfb
 
 # The debug= outputs against the reference's rays; needs osgrt-bench's renderer (OpenEXR 3).
 if(TARGET osgrt_bench)
-  add_executable(debug_output_matches_reference_rays debug_output_matches_reference_rays.cpp)
-  target_link_libraries(debug_output_matches_reference_rays PRIVATE osgrt_bench)
+  osgrt_add_headless_executable(NAME debug_output_matches_reference_rays
+    SOURCES debug_output_matches_reference_rays.cpp LINK osgrt_bench)
   # The home view of default.osgt, and a view between the facing mirrors, where rays bounce.
   osgrt_add_test(NAME raytrace_debug_output_matches_reference_rays_default
     COMMAND debug_output_matches_reference_rays "${scenes}/default.osgt"

@@ -71,7 +71,7 @@ std::map<std::string, int> constantsSeenByGlsl()
 
     osgViewer::Viewer viewer;
     viewer.setSceneData(quad.get());
-    osg::ref_ptr<osgrt::OSMesaGraphicsContext> context =
+    osg::ref_ptr<osgrt::HeadlessGraphicsContext> context =
         osgrt::test::setUpFullViewportViewer(viewer, int(constants.size()), 1, error);
     std::map<std::string, int> seen;
     if (!context)
