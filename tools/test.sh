@@ -1,6 +1,8 @@
 #!/bin/sh
 # README command 2: build if needed, then run every test, in three stages:
-#   1. the normal build in build/ and its CTest suite;
+#   1. the normal build in build/ and its CTest suite, then the `raytrace` label once more with
+#      OSGRT_BACKEND=egl (headless/: the same tools rendering through EGL instead of OSMesa),
+#      its cases counted in the same stage as egl/NAME;
 #   2. the same targets and tests under ASan and UBSan in build-asan/ (CMakePresets.json `asan`);
 #      OSGRT_ASAN=0 turns it off;
 #   3. the bounded fuzz run (tools/run-fuzz.sh, clang, build-fuzz/); OSGRT_FUZZ=0 turns it off.
@@ -91,9 +93,21 @@ if ! run_stage build "dependencies, the OSG fork if not cached, the project in b
     exit 1
 fi
 
-run_stage ctest "CTest in build/" "$results/ctest.xml" \
+# Stage 1: every test, then the raytrace label through the EGL backend, one JUnit file.
+ctest_stage() {
+    ctest_status=0
     ctest --test-dir "$build" --output-on-failure --parallel "$jobs" \
-    --output-junit "$results/ctest.xml" || true
+        --output-junit "$results/ctest.xml" || ctest_status=$?
+    OSGRT_BACKEND=egl ctest --test-dir "$build" --label-regex '^raytrace$' --output-on-failure \
+        --parallel "$jobs" --output-junit "$results/ctest-egl.xml" || ctest_status=$?
+    if [ -f "$results/ctest.xml" ]; then
+        python3 "$repo/tools/junit-append.py" "$results/ctest.xml" "$results/ctest-egl.xml" \
+            egl/ || ctest_status=$?
+    fi
+    return "$ctest_status"
+}
+run_stage ctest "CTest in build/, and its raytrace label with OSGRT_BACKEND=egl" \
+    "$results/ctest.xml" ctest_stage || true
 
 asan_what="build-asan/: the project and CTest under ASan and UBSan"
 if [ "${OSGRT_ASAN:-1}" != 0 ]; then
