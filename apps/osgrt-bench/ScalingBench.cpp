@@ -5,9 +5,11 @@
 #include "ScalingAccelerations.h"
 #include "TimedRender.h"
 
+#include "ScalingScene.h"
+#if OSGRT_BENCH_HAS_EMBREE
 #include "EmbreeScene.h"
 #include "EmbreeTracer.h"
-#include "ScalingScene.h"
+#endif
 
 #include "cli/SceneLoader.h"
 #include "collect/SceneCollector.h"
@@ -88,12 +90,14 @@ public:
         if (!packScene(collected, packingTexelLimit, packed, error))
             return fail("'" + file + "': " + error);
 
+#if OSGRT_BENCH_HAS_EMBREE
         const anchor::EmbreeScene embree(collected);
         if (!embree.valid()) return fail("'" + file + "': " + embree.error());
+        const double tieDistance = anchor::anchorTieDistance(sceneScale(collected));
+#endif
 
         const std::vector<ScalingAcceleration> accels = scalingAccelerations();
         const std::size_t triangles = collected.triangleCount();
-        const double tieDistance = anchor::anchorTieDistance(sceneScale(collected));
 
         bool ok = true;
         for (const ScalingAcceleration& accel : accels)
@@ -128,28 +132,36 @@ public:
                 ok = false;
                 continue;
             }
-            const anchor::AnchorTraceResult traced =
-                anchor::traceFirstHits(embree, gpu.rays, 0, _options.embreeSeconds);
             row.reflectionRays = gpu.tracedRays;
             row.gpuRaysPerSecond = row.passMs.median > 0.0
                                        ? double(row.reflectionRays) / (row.passMs.median * 1e-3)
                                        : 0.0;
             row.packedBytesPerTriangle = accel.packedBytesPerTriangle(packed.stats);
             row.bvhBuildMs = accel.buildMilliseconds(packed.stats);
+#if OSGRT_BENCH_HAS_EMBREE
+            const anchor::AnchorTraceResult traced =
+                anchor::traceFirstHits(embree, gpu.rays, 0, _options.embreeSeconds);
             row.embreeRays = gpu.rays.size();
             row.embreeThreads = traced.threads;
             row.embreeRaysPerSecond = traced.raysPerSecond;
             row.embreeBuildMs = embree.buildSeconds() * 1e3;
             row.firstHitAgreement = firstHitAgreement(traced.hits, gpu.hits, tieDistance);
+#endif
 
             std::cout << program << ": scaling " << row.triangles << " triangles, " << row.accel
                       << (row.reducedSize ? " (reduced size)" : "") << " " << row.width << "x"
                       << row.height << ": frame " << row.frameMs.median << " ms, reflection pass "
                       << row.passMs.median << " ms, " << row.gpuRaysPerSecond / 1e6
-                      << " M rays/s; Embree " << row.embreeRaysPerSecond / 1e6 << " M rays/s on "
+                      << " M rays/s; ";
+#if OSGRT_BENCH_HAS_EMBREE
+            std::cout << "Embree " << row.embreeRaysPerSecond / 1e6 << " M rays/s on "
                       << row.embreeThreads << " threads (build " << row.embreeBuildMs
                       << " ms), first hits agree " << 100.0 * row.firstHitAgreement << " %"
                       << std::endl;
+#else
+            // A build without Embree (the device bundle's) leaves the anchor columns at 0.
+            std::cout << "no Embree anchor in this build" << std::endl;
+#endif
             rows.push_back(row);
             if (row.glErrors > 0)
                 ok = fail("'" + file + "' " + row.accel + ": " + std::to_string(row.glErrors) +
