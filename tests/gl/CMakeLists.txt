@@ -184,6 +184,11 @@ osgrt_render_failure_test(osgrt_render_reports_unavailable_gl_version 5
 osgrt_render_failure_test(osgrt_render_egl_reports_unavailable_gl_version 5
   "cannot create the offscreen OpenGL context: eglCreateContext could not create an OpenGL 9\\.9 compatibility-profile"
   "${lit_quad}" --gl 9.9 --backend egl)
+osgrt_render_failure_test(osgrt_render_egl_rejects_unknown_device 5
+  "cannot create the offscreen OpenGL context: .*OSGRT_EGL_DEVICE='99' names no EGL device: EGL lists [0-9]+"
+  "${lit_quad}" --backend egl)
+set_property(TEST osgrt_render_egl_rejects_unknown_device APPEND PROPERTY
+  ENVIRONMENT "OSGRT_EGL_DEVICE=99")
 # Mesa's "FC" override makes it answer a compatibility-profile request with a core-profile
 # context, as a driver offering only the core profile would.
 osgrt_render_failure_test(osgrt_render_egl_refuses_core_profile_context 5

@@ -11,6 +11,9 @@
 # frame at 1.2 s must differ from the one at 0 by more than the threshold.
 # OSGRT_BACKEND_TEST_MUTATION=egl-later-frame renders egl's animated frame 0.1 s later; the
 # test must then fail on the animated scene (tests/mutation).
+# EGL's device platform (EGL_EXT_platform_device, the path NVIDIA's driver takes) is checked too:
+# OSGRT_EGL_DEVICE=0 picks Mesa's software device, whose default frame must equal the
+# surfaceless one within the same 1e-3.
 set -u
 # A mutation run gets its own folder: it may run beside the plain one.
 render=$1 diff=$2 scenes=$3 workdir=$4${OSGRT_BACKEND_TEST_MUTATION:+-$OSGRT_BACKEND_TEST_MUTATION}
@@ -49,6 +52,18 @@ for scene in default cornell-box animated-shapes; do
         fail "$scene: egl differs from osmesa by more than 1e-3"
     fi
 done
+
+if OSGRT_EGL_DEVICE=0 draw egl default "$workdir/default-device.exr" --frames 1; then
+    grep -q "backend: egl (--backend egl): .*platform device 0 of " "$workdir/default-device.exr.log" ||
+        fail "OSGRT_EGL_DEVICE=0: the backend line names no EGL device"
+    if "$diff" "$workdir/default-egl.exr" "$workdir/default-device.exr" --fail 0.001 \
+        >"$workdir/device.diff" 2>&1; then
+        echo "ok:   default: EGL device 0 equals the surfaceless platform within 1e-3"
+    else
+        sed 's/^/  /' "$workdir/device.diff"
+        fail "default: EGL device 0 differs from the surfaceless platform by more than 1e-3"
+    fi
+fi
 
 # The animated comparison is only worth something if the pose shows.
 if draw egl animated-shapes "$workdir/animated-start.exr" --frames 1 --frame-time 0; then
