@@ -5,11 +5,8 @@ add_library(osgRaytrace::imageoutput ALIAS osgrt_imageoutput)
 target_include_directories(osgrt_imageoutput PUBLIC "${PROJECT_SOURCE_DIR}/apps")
 target_link_libraries(osgrt_imageoutput PUBLIC osgRaytrace::osg)
 
-add_executable(osgrt-render
-  RenderOptions.cpp
-  main.cpp)
-# osgRaytrace::headless brings OSG after libOSMesa; naming osgRaytrace::osg first here would
-# undo that order (see headless/CMakeLists.txt).
-target_link_libraries(osgrt-render PRIVATE osgRaytrace::headless osgRaytrace::cli
-  osgRaytrace::imageoutput)
-install(TARGETS osgrt-render RUNTIME DESTINATION "${OSGRT_INSTALL_BINDIR}")
+# osgrt-render (the front, --backend), osgrt-render-osmesa and osgrt-render-egl: see
+# osgrt_add_headless_executable() in headless/CMakeLists.txt.
+osgrt_add_headless_executable(NAME osgrt-render NO_CONTEXT_EXIT 5 INSTALL
+  SOURCES RenderOptions.cpp main.cpp
+  LINK osgRaytrace::cli osgRaytrace::imageoutput)
