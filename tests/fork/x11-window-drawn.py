@@ -4,9 +4,12 @@
 black (GraphicsWindowX11 creates it with background pixel 0) and every frame clears it to a
 colour, so one non-black pixel means the viewer has swapped a frame into it.
 
-usage: x11-window-drawn.py WINDOW [--hash]
+usage: x11-window-drawn.py WINDOW [--hash | --area X,Y,W,H]
 Prints "WINDOW WxH: N of M pixels drawn". Exit status: 0 a frame is shown; 1 the window is
 still black; 2 the window cannot be read (no display, no such window, not viewable yet).
+With --area it reads only that rectangle of the window, and a frame is shown when more than
+half of its pixels are not black: a nested compositor's window (weston on its X11 backend) is a
+black desktop that may show a few pixels of something else, and a client's frame fills its area.
 With --hash it prints only a SHA-1 of the window's pixels (what tests wait on to see that an
 input changed the picture, or brought an earlier one back) and exits 0 if it could read them."""
 
@@ -40,8 +43,16 @@ class XImage(ctypes.Structure):
 
 def main():
     want_hash = sys.argv[2:] == ["--hash"]
-    if len(sys.argv) != 2 and not want_hash:
-        print("usage: x11-window-drawn.py WINDOW [--hash]", file=sys.stderr)
+    area = None
+    if len(sys.argv) == 4 and sys.argv[2] == "--area":
+        try:
+            area = [int(v) for v in sys.argv[3].split(",")]
+        except ValueError:
+            area = []
+    if (len(sys.argv) != 2 and not want_hash and area is None) or (area is not None and
+                                                                   (len(area) != 4 or
+                                                                    min(area) < 0)):
+        print("usage: x11-window-drawn.py WINDOW [--hash | --area X,Y,W,H]", file=sys.stderr)
         return 2
     window = int(sys.argv[1], 0)
     name = ctypes.util.find_library("X11")
@@ -78,7 +89,12 @@ def main():
     if not ok or errors:
         print("x11-window-drawn: no window %s" % sys.argv[1], file=sys.stderr)
         return 2
-    image = x11.XGetImage(display, window, 0, 0, width.value, height.value, ALL_PLANES, Z_PIXMAP)
+    left, top, wide, high = area if area else (0, 0, width.value, height.value)
+    if left + wide > width.value or top + high > height.value or not wide or not high:
+        print("x11-window-drawn: area %s is not inside window %s (%dx%d)" %
+              (sys.argv[3], sys.argv[1], width.value, height.value), file=sys.stderr)
+        return 2
+    image = x11.XGetImage(display, window, left, top, wide, high, ALL_PLANES, Z_PIXMAP)
     x11.XSync(display, 0)
     if not image or errors:
         print("x11-window-drawn: cannot read window %s (not viewable?)" % sys.argv[1],
@@ -106,6 +122,8 @@ def main():
                      if int.from_bytes(line[s:s + step], order) & colour_bits)
     print("%s %dx%d: %d of %d pixels drawn" % (sys.argv[1], img.width, img.height, drawn,
                                               img.width * img.height))
+    if area:
+        return 0 if 2 * drawn > img.width * img.height else 1
     return 0 if drawn else 1
 
 
