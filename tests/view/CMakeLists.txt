@@ -46,3 +46,10 @@ foreach(case match scale2 fullscreen)
     COMMAND sh "${here}/view-wayland.sh" ${case}
     XVFB_VIEWER ENVIRONMENT ${wayland_env} LABELS view TIMEOUT 120)
 endforeach()
+# Wayland with real input: weston on its X11 backend inside a private Xvfb, so it has a seat;
+# xdotool's keys and pointer reach osgrt-view through GLFW's Wayland keyboard and pointer code.
+foreach(case keys fullscreen drag scale2)
+  osgrt_add_test(NAME view_wayland_input_${case} NEEDS_FORK
+    COMMAND sh "${here}/view-wayland-input.sh" ${case}
+    XVFB_VIEWER ENVIRONMENT ${wayland_env} LABELS view TIMEOUT 120)
+endforeach()
