@@ -19,7 +19,6 @@ add_executable(osgrt-view
   GLEntryPoints.cpp
   GlfwEventBridge.cpp
   GlfwWindow.cpp
-  KeyFeed.cpp
   main.cpp)
 target_link_libraries(osgrt-view PRIVATE osgrt_view_logic osgRaytrace::glcommon
   osgRaytrace::imageoutput PkgConfig::OSGRT_GLFW OpenGL::GL ${CMAKE_DL_LIBS})

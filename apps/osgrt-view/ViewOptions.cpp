@@ -39,8 +39,6 @@ ViewParseResult parseViewOptions(int argc, char** argv, ViewOptions& options, st
             args.text(options.screenshotFile, "an image file name, e.g. shot.exr");
         else if (args.is("--frames"))
             options.framesGiven = args.wholeNumber(options.frames, 1u, ViewOptions::maxFrames);
-        else if (args.is("--keys-from"))
-            args.text(options.keysFrom, "a file or FIFO name");
         else if (args.is("--strict"))
             options.strict = true;
         else if (args.isOption())
@@ -71,7 +69,6 @@ std::string viewUsage()
     std::ostringstream text;
     text << "Usage: osgrt-view FILE... [-O \"options\"] [--size WxH] [--fullscreen] [--samples N]\n"
             "                  [--vsync on|off] [--screenshot FILE.exr [--frames N]] [--strict]\n"
-            "                  [--keys-from FIFO]\n"
             "\n"
             "Shows FILE (anything osgDB reads, pseudo-loaders such as model.osgt.raytrace\n"
             "included; several files are shown together) in a GLFW window, with osgviewer's\n"
@@ -94,8 +91,6 @@ std::string viewUsage()
          << ViewOptions::maxFrames
          << " (default 1)\n"
             "  --strict           exit 8 if OSG detected any OpenGL error\n"
-            "  --keys-from FIFO   type each byte read from FIFO as a key (ESC is Escape), for\n"
-            "                     servers without input devices such as weston's headless one\n"
             "\n"
             "Exit status (as osgrt-render's): 0 ok, 2 bad command line, 3 scene file not\n"
             "found, 4 scene unreadable or empty, 5 no window or OpenGL context, 6 read-back\n"

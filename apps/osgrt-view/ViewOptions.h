@@ -27,8 +27,7 @@ struct ViewOptions
         screenshotFile; ///< --screenshot: write the float framebuffer after --frames frames, exit
     unsigned int frames = 1;
     bool framesGiven = false;
-    bool strict = false;  ///< --strict: exit 8 when OSG detected OpenGL errors
-    std::string keysFrom; ///< --keys-from: a file or FIFO whose bytes are typed as keys
+    bool strict = false; ///< --strict: exit 8 when OSG detected OpenGL errors
 };
 
 enum class ViewParseResult

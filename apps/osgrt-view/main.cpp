@@ -7,7 +7,6 @@
 #include "GLEntryPoints.h"
 #include "GlfwEventBridge.h"
 #include "GlfwWindow.h"
-#include "KeyFeed.h"
 #include "ViewOptions.h"
 
 #include "cli/ArgumentCursor.h"
@@ -66,10 +65,6 @@ int view(const osgrt::ViewOptions& options)
     std::string error;
     if (!options.screenshotFile.empty() && !osgrt::canWriteImageFile(options.screenshotFile, error))
         return fail(osgrt::RENDER_OUTPUT_FAILED, error);
-
-    osgrt::KeyFeed keyFeed;
-    if (!options.keysFrom.empty() && !keyFeed.open(options.keysFrom, error))
-        return fail(osgrt::RENDER_USAGE_ERROR, error);
 
     osg::ref_ptr<osg::Node> scene;
     if (const int status = loadScenes(options, scene)) return status;
@@ -134,7 +129,6 @@ int view(const osgrt::ViewOptions& options)
     while (!viewer.done())
     {
         glfwPollEvents();
-        keyFeed.poll(*osgWindow->getEventQueue());
         viewer.frame();
         ++frames;
         if (!options.screenshotFile.empty() && frames >= options.frames)

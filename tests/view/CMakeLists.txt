@@ -41,11 +41,9 @@ foreach(case keys depth drag resize fullscreen events drop close)
 endforeach()
 # Wayland: a private headless weston per test; they share nothing with Xvfb but the CPU, and
 # run one at a time with the Xvfb viewers for the same reason as those.
-foreach(case match scale2 fullscreen)
-  osgrt_add_test(NAME view_wayland_${case} NEEDS_FORK
-    COMMAND sh "${here}/view-wayland.sh" ${case}
-    XVFB_VIEWER ENVIRONMENT ${wayland_env} LABELS view TIMEOUT 120)
-endforeach()
+osgrt_add_test(NAME view_wayland_match NEEDS_FORK
+  COMMAND sh "${here}/view-wayland.sh" match
+  XVFB_VIEWER ENVIRONMENT ${wayland_env} LABELS view TIMEOUT 120)
 # Wayland with real input: weston on its X11 backend inside a private Xvfb, so it has a seat;
 # xdotool's keys and pointer reach osgrt-view through GLFW's Wayland keyboard and pointer code.
 foreach(case keys fullscreen drag scale2)

@@ -4,13 +4,10 @@
 # over shared-memory buffers), a private socket in a private XDG_RUNTIME_DIR, and GLFW's Wayland
 # build (Debian's libglfw3-wayland, the same libglfw.so.3 as the X11 build) unpacked from the
 # .deb tools/install-deps.sh downloaded into the cache, loaded through LD_LIBRARY_PATH.
-# Weston's headless backend has no seat, so nothing can type into the window; keys come through
-# osgrt-view --keys-from FIFO instead (into OSG's event queue, as GLFW's key callback would).
+# Weston's headless backend has no seat, so nothing can type into the window: what needs input
+# (keys, the pointer, weston --scale=2) is view-wayland-input.sh's, on weston's X11 backend.
 # Usage: view-wayland.sh CASE
 #   match       --screenshot of a 320x240 window equals osgrt-render --home within 2/255
-#   scale2      weston --scale=2: the framebuffer is 640x480 for the 320x240 window, and its
-#               'c' screenshot equals osgrt-render --home --size 640x480 within 2/255
-#   fullscreen  'f': the 'c' screenshot is weston's 800x600 output; 'f' again: 320x240
 # Exit status: 0 passed, 1 failed, 77 weston or the .deb missing.
 set -eu
 
@@ -31,7 +28,6 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/osgrt-view-wl.XXXXXX")
 weston_pid=""
 viewer_pid=""
 cleanup() {
-  exec 3>&- 2>/dev/null || true
   [ -z "$viewer_pid" ] || kill "$viewer_pid" 2>/dev/null || true
   [ -z "$weston_pid" ] || kill "$weston_pid" 2>/dev/null || true
   wait 2>/dev/null || true
@@ -61,15 +57,6 @@ wait_log() {
   done
   say "$(basename "$2"): $(grep -E "$3" "$2" | tail -n 1)"
 }
-wait_file() {
-  end=$(deadline "$1")
-  until [ -s "$2" ]; do
-    kill -0 "$viewer_pid" 2>/dev/null || fail "osgrt-view exited before writing $(basename "$2")"
-    [ "$(date +%s)" -lt "$end" ] || fail "no $(basename "$2") within $1 s"
-    sleep 0.1
-  done
-  say "file appeared: $(basename "$2")"
-}
 size_of() { iinfo "$1" | sed -n 's/^[^:]*: *\([0-9]*\) *x *\([0-9]*\),.*/\1x\2/p'; }
 expect_size() {
   got=$(size_of "$1")
@@ -90,25 +77,23 @@ dpkg -x "$deb" "$work/glfw"
 glfw_dir=$(dirname "$(find "$work/glfw" -name 'libglfw.so.3' | head -n 1)")
 [ -f "$glfw_dir/libglfw.so.3" ] || fail "no libglfw.so.3 in $deb"
 
-scale=1
-[ "$case_name" != scale2 ] || scale=2
 mkdir -m 700 "$work/runtime"
 export XDG_RUNTIME_DIR="$work/runtime"
 socket=osgrt-wayland
 # --idle-time=0: never blank the output (the default 300 s would stop repaints in long runs).
 timeout $cap_s weston --backend=headless-backend.so --socket=$socket --width=800 --height=600 \
-  --scale=$scale --idle-time=0 --no-config >"$work/weston.log" 2>&1 &
+  --idle-time=0 --no-config >"$work/weston.log" 2>&1 &
 weston_pid=$!
 wait_log $wait_s "$work/weston.log" "launching '.*weston-desktop-shell'"
 [ -S "$XDG_RUNTIME_DIR/$socket" ] || fail "weston made no socket $XDG_RUNTIME_DIR/$socket"
-say "weston (pid $weston_pid) on $socket, output 800x600, scale $scale"
+say "weston (pid $weston_pid) on $socket, output 800x600"
 
 # start_viewer ARGUMENT...: osgrt-view on the Wayland socket, X11 out of its reach.
 start_viewer() {
   # shellcheck disable=SC2086 # OSGRT_VIEW_PRELOAD: see CMakeLists.txt; no blanks in it
   (cd "$work" && exec env -u DISPLAY WAYLAND_DISPLAY=$socket LD_LIBRARY_PATH="$glfw_dir" \
     ${OSGRT_VIEW_PRELOAD:+LD_PRELOAD=$OSGRT_VIEW_PRELOAD} \
-    OSG_SCREEN_CAPTURE_FILE="$work/shot.exr" timeout $cap_s "$bin/osgrt-view" "$@") \
+    timeout $cap_s "$bin/osgrt-view" "$@") \
     >"$work/viewer.log" 2>&1 &
   viewer_pid=$!
   say "osgrt-view (pid $viewer_pid): $*"
@@ -127,13 +112,6 @@ finish_viewer() {
   grep -q 'GL errors detected: 0$' "$work/viewer.log" || fail "osgrt-view detected GL errors"
   say "osgrt-view exited 0 on Wayland with no GL errors"
 }
-shots=0
-shot() { # press 'c' through the FIFO; sets shot
-  printf c >&3
-  shot="$work/shot_0_$shots.exr"
-  shots=$((shots + 1))
-  wait_file $wait_s "$shot"
-}
 
 case $case_name in
 match)
@@ -142,35 +120,6 @@ match)
   render "$work/render.exr" 320x240
   expect_size "$work/view.exr" 320x240
   expect_same "$work/render.exr" "$work/view.exr"
-  ;;
-scale2 | fullscreen)
-  mkfifo "$work/keys"
-  start_viewer "$scene" --size 320x240 --keys-from "$work/keys"
-  exec 3>"$work/keys"
-  wait_log $wait_s "$work/viewer.log" 'first frame shown'
-  if [ "$case_name" = scale2 ]; then
-    # GLFW learns the output's scale when the surface enters it, after the first frame.
-    wait_log $wait_s "$work/viewer.log" 'framebuffer resized to 640x480'
-    shot; scaled=$shot
-    printf '\033' >&3
-    finish_viewer
-    render "$work/render.exr" 640x480
-    expect_size "$scaled" 640x480
-    expect_same "$work/render.exr" "$scaled"
-  else
-    shot; first=$shot
-    printf f >&3
-    wait_log $wait_s "$work/viewer.log" 'framebuffer resized to 800x600'
-    shot; full=$shot
-    printf f >&3
-    wait_log $wait_s "$work/viewer.log" 'framebuffer resized to 320x240'
-    shot; back=$shot
-    printf '\033' >&3
-    finish_viewer
-    expect_size "$first" 320x240
-    expect_size "$full" 800x600
-    expect_size "$back" 320x240
-  fi
   ;;
 *)
   echo "view-wayland.sh: unknown case '$case_name'"
