@@ -39,7 +39,7 @@ changed_pixels=20
 
 window_wait_s=30
 shot_wait_s=20
-exit_wait_s=10
+exit_wait_s=30 # osgViewer tears down the GL state on exit: slow under ASan and load
 cap_s=110
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/osgrt-view-x11.XXXXXX")

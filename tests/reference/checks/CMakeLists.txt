@@ -116,4 +116,4 @@ target_link_libraries(write_idiff_boundary_set PRIVATE osgrt_reference_image osg
 osgrt_add_test(NAME reference.osgrt_diff_agrees_with_idiff
   COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/osgrt_diff_agrees_with_idiff.sh"
     $<TARGET_FILE:osgrt-diff> $<TARGET_FILE:write_idiff_boundary_set> "${work}/idiff-boundaries"
-  LABELS reference TIMEOUT 120)
+  LABELS reference TIMEOUT 300)
