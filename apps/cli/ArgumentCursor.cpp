@@ -35,6 +35,11 @@ bool ArgumentCursor::isHelp()
     return shortForm || longForm;
 }
 
+bool ArgumentCursor::isVersion()
+{
+    return is("--version");
+}
+
 bool ArgumentCursor::isOption() const
 {
     return _argument.size() > 1 && _argument[0] == '-';

@@ -40,6 +40,8 @@ public:
     bool is(const char* option);
     /// -h or --help.
     bool isHelp();
+    /// --version (print ToolVersion.h's versionText and exit 0).
+    bool isVersion();
     /// Whether the argument looks like an option: a dash followed by something.
     bool isOption() const;
 

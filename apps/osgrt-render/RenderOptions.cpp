@@ -29,6 +29,7 @@ ParseResult parseRenderOptions(int argc, char** argv, RenderOptions& options, st
     while (args.next())
     {
         if (args.isHelp()) return ParseResult::ShowHelp;
+        if (args.isVersion()) return ParseResult::ShowVersion;
         if (args.is("-o"))
             args.text(options.outputFile, "an image file name, e.g. out.exr");
         else if (args.is("--png"))
@@ -102,6 +103,8 @@ std::string renderUsage()
             "  --backend B   osmesa (libOSMesa), egl (a GPU, else Mesa's surfaceless platform)\n"
             "                or auto (default, or $OSGRT_BACKEND): egl on a GPU, else osmesa\n"
             "                where libOSMesa exists, else egl\n"
+            "  --version     print the version and exit\n"
+            "  -h, --help    print this help and exit\n"
             "\n"
             "Exit status: 0 ok, 2 bad command line, 3 scene file not found, 4 scene unreadable\n"
             "or empty, 5 no OpenGL context of the requested version and profile, 6 read-back "

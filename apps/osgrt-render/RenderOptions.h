@@ -35,6 +35,7 @@ enum class ParseResult
 {
     Run,
     ShowHelp,
+    ShowVersion,
     Invalid
 };
 

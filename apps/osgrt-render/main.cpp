@@ -7,6 +7,7 @@
 
 #include "cli/ArgumentCursor.h"
 #include "cli/SceneLoader.h"
+#include "cli/ToolVersion.h"
 #include "headless/FramebufferCapture.h"
 #include "headless/GLErrorCounter.h"
 #include "headless/GLInfo.h"
@@ -112,6 +113,9 @@ int main(int argc, char** argv)
     {
     case osgrt::ParseResult::ShowHelp:
         std::cout << osgrt::renderUsage();
+        return osgrt::RENDER_OK;
+    case osgrt::ParseResult::ShowVersion:
+        std::cout << osgrt::cli::versionText(program);
         return osgrt::RENDER_OK;
     case osgrt::ParseResult::Invalid:
         return osgrt::cli::reportUsageError(program, error);

@@ -35,6 +35,7 @@ DiffParse parseDiffOptions(int argc, char** argv, DiffOptions& options, std::str
     while (args.next())
     {
         if (args.isHelp()) return DiffParse::ShowHelp;
+        if (args.isVersion()) return DiffParse::ShowVersion;
         if (args.is("--fail"))
             readThreshold(args, t.fail, given);
         else if (args.is("--failpercent"))
@@ -172,6 +173,7 @@ std::string diffUsage()
            "  --report DIR: the previews of --png-dir and result.json (the --json record) into\n"
            "DIR, unless --png-dir or --json name other places, and DIR/index.html: one\n"
            "self-contained page with the verdict, the numbers and the previews.\n"
+           "  --version: prints the version and exits; -h, --help: prints this help.\n"
            "\n"
            "Exit status, idiff's: 0 pass, 1 warning, 2 failure, 3 the sizes or channel counts\n"
            "differ (image and image; size of image and mask), 4 a file cannot be read or written "

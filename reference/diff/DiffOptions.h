@@ -48,6 +48,7 @@ enum class DiffParse
 {
     Run,
     ShowHelp,
+    ShowVersion,
     Invalid
 };
 

@@ -14,6 +14,7 @@
 #include "image/ImageMetrics.h"
 
 #include "cli/ArgumentCursor.h"
+#include "cli/ToolVersion.h"
 
 #include <algorithm>
 #include <charconv>
@@ -361,6 +362,9 @@ int main(int argc, char** argv)
     {
     case DiffParse::ShowHelp:
         std::cout << diffUsage();
+        return EXIT_PASS;
+    case DiffParse::ShowVersion:
+        std::cout << osgrt::cli::versionText(program);
         return EXIT_PASS;
     case DiffParse::Invalid:
         osgrt::cli::reportUsageError(program, error);
