@@ -77,7 +77,13 @@ if(OSGRT_HAVE_FORK AND (CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT
   set(CMAKE_INSTALL_PREFIX "${OSGRT_OSG_PREFIX}" CACHE PATH "Install prefix" FORCE)
   set(OSGRT_FORK_INSTALL_PREFIX "${OSGRT_OSG_PREFIX}" CACHE INTERNAL "")
 endif()
-set(OSGRT_INSTALL_PLUGINDIR "lib/osgPlugins-${OPENSCENEGRAPH_VERSION}")
+# The library folder under the prefix: "lib" unless the caller names another. Debian's debhelper
+# passes -DCMAKE_INSTALL_LIBDIR=lib/<multiarch>, where the system osgDB looks for its plugins.
+if(NOT DEFINED CMAKE_INSTALL_LIBDIR)
+  set(CMAKE_INSTALL_LIBDIR "lib")
+endif()
+set(OSGRT_INSTALL_LIBDIR "${CMAKE_INSTALL_LIBDIR}")
+set(OSGRT_INSTALL_PLUGINDIR "${OSGRT_INSTALL_LIBDIR}/osgPlugins-${OPENSCENEGRAPH_VERSION}")
 set(OSGRT_INSTALL_BINDIR "bin")
 message(STATUS "OpenSceneGraph ${OPENSCENEGRAPH_VERSION}: ${OSG_INCLUDE_DIR} (fork: ${OSGRT_HAVE_FORK})")
 
@@ -87,9 +93,13 @@ target_include_directories(osgrt_osg SYSTEM INTERFACE ${OPENSCENEGRAPH_INCLUDE_D
 target_link_libraries(osgrt_osg INTERFACE ${OPENSCENEGRAPH_LIBRARIES} ${OPENTHREADS_LIBRARIES})
 add_library(osgRaytrace::osg ALIAS osgrt_osg)
 
-# Binaries find the OSG they were built against, in the build tree and once installed.
-set(CMAKE_BUILD_RPATH "${OSGRT_OSG_LIBDIR}")
-set(CMAKE_INSTALL_RPATH "${OSGRT_OSG_LIBDIR}")
+# Binaries find the OSG they were built against, in the build tree and once installed. An OSG in
+# a folder the dynamic linker searches anyway (the system's) needs no RPATH: installed binaries
+# then carry none, as distribution packages must not.
+if(NOT OSGRT_OSG_LIBDIR IN_LIST CMAKE_CXX_IMPLICIT_LINK_DIRECTORIES)
+  set(CMAKE_BUILD_RPATH "${OSGRT_OSG_LIBDIR}")
+  set(CMAKE_INSTALL_RPATH "${OSGRT_OSG_LIBDIR}")
+endif()
 
 # Project binaries land in one place so tests and docs can name them.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
@@ -121,7 +131,13 @@ endif()
 
 configure_file(tools/osgrt-env.sh.in "${CMAKE_BINARY_DIR}/osgrt-env.sh" @ONLY)
 
-enable_testing()
+# The test suite (tests/, and fuzz/'s corpus replayers). A distribution package build turns it
+# off (debian/rules): most tests need the OSG fork and the sample models, neither of which a
+# package build has.
+option(BUILD_TESTING "Build the tests in tests/ and the fuzz corpus replayers" ON)
+if(BUILD_TESTING)
+  enable_testing()
+endif()
 
 add_subdirectory(headless)
 add_subdirectory(reference)
@@ -129,8 +145,10 @@ add_subdirectory(apps)
 add_subdirectory(scenes/generator)
 add_subdirectory(plugin)
 add_subdirectory(kit)
-add_subdirectory(tests)
-add_subdirectory(fuzz)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+  add_subdirectory(fuzz)
+endif()
 
 # Every target's links, for the layout test (tests/layout/README.md).
 include(tests/layout/TargetLinks.cmake)

@@ -1,8 +1,10 @@
 # The CI kit's CMake package: `find_package(osgRaytrace CONFIG)` in a downstream project gives
 # the installed tools as imported executables and osgrt_add_render_test(). Everything lands in
-# lib/cmake/osgRaytrace/ under the install prefix; the config computes every path from there.
+# <libdir>/cmake/osgRaytrace/ under the install prefix; the config computes every path from there.
 include(CMakePackageConfigHelpers)
-set(OSGRT_INSTALL_PACKAGEDIR "lib/cmake/osgRaytrace")
+set(OSGRT_INSTALL_PACKAGEDIR "${OSGRT_INSTALL_LIBDIR}/cmake/osgRaytrace")
+# From the package folder up to the prefix: ../../.. for lib/, one more for lib/<multiarch>/.
+file(RELATIVE_PATH OSGRT_PACKAGEDIR_TO_PREFIX "/${OSGRT_INSTALL_PACKAGEDIR}" "/")
 set(OSGRT_INSTALL_SCENEDIR "share/osgRaytrace/scenes")
 configure_file(osgRaytraceConfig.cmake.in
   "${CMAKE_CURRENT_BINARY_DIR}/osgRaytraceConfig.cmake" @ONLY)
