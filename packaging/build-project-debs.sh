@@ -15,8 +15,9 @@
 # the packages then build and pass lintian but are for checking the packaging, not for running.
 # In a clean root with the patched -dev installed, the build-dependency check runs as usual.
 #
-# Fails when the build fails, when lintian reports an error or a warning on these packages, or
-# when an installed ELF file carries an RPATH/RUNPATH. Prints the package list, file lists and
+# Fails when the build fails, when lintian reports an error or a warning on these packages, when
+# an installed ELF file carries an RPATH/RUNPATH, or when find_package(osgRaytrace) does not find
+# the unpacked packages' tools and scenes. Prints the package list, file lists and
 # timings; the lintian output is in OUTDIR/lintian.txt, the build's in OUTDIR/build.log.
 # OSGRT_DEB_KEEP_TREE=1 keeps the exported tree with its obj-*/ build folder.
 set -eu
@@ -95,6 +96,38 @@ for deb in "$out"/*.deb; do
   done
   rm -rf "$x"
 done
+
+# The -dev package's CMake package, found the way a downstream project finds it, from the three
+# packages unpacked into a root of their own: the config computes its prefix from its own
+# location in lib/<multiarch>/cmake/, so it must name that root's tools and plugin.
+root="$out/unpacked"
+for deb in "$out"/*.deb; do
+  case $deb in *-dbgsym_*) ;; *) dpkg-deb -x "$deb" "$root" ;; esac
+done
+mkdir -p "$out/consumer"
+cat >"$out/consumer/CMakeLists.txt" <<'CMAKE'
+cmake_minimum_required(VERSION 3.16)
+project(consumer LANGUAGES C)  # a language: find_package then searches lib/<multiarch>/
+find_package(osgRaytrace 0.1 CONFIG REQUIRED)
+get_target_property(render osgRaytrace::osgrt-render IMPORTED_LOCATION)
+get_target_property(diff osgRaytrace::osgrt-diff IMPORTED_LOCATION)
+if(NOT COMMAND osgrt_add_render_test)
+  message(FATAL_ERROR "osgrt_add_render_test is not defined")
+endif()
+message(STATUS "consumer: ${osgRaytrace_DIR} ${render} ${diff} ${osgRaytrace_SCENES_DIR}")
+CMAKE
+if cmake -S "$out/consumer" -B "$out/consumer/build" -DCMAKE_PREFIX_PATH="$root/usr" \
+     >"$out/consumer.log" 2>&1 &&
+   grep -qF "consumer: $root/usr/lib/$(dpkg-architecture -qDEB_HOST_MULTIARCH)/cmake/osgRaytrace $root/usr/bin/osgrt-render $root/usr/bin/osgrt-diff $root/usr/share/osgRaytrace/scenes" \
+     "$out/consumer.log"; then
+  echo "build-project-debs: find_package(osgRaytrace) from the unpacked packages: $(grep -o 'consumer: .*' "$out/consumer.log")"
+else
+  cat "$out/consumer.log" >&2
+  echo "build-project-debs: find_package(osgRaytrace) from the unpacked packages failed or named other paths" >&2
+  status=1
+fi
+rm -rf "$root" "$out/consumer"
+
 echo "build-project-debs: lintian ($out/lintian.txt):"
 sed 's/^/   /' "$out/lintian.txt"
 [ -s "$out/lintian.txt" ] || echo "   (no tags)"
