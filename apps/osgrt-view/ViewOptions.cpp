@@ -13,6 +13,7 @@ ViewParseResult parseViewOptions(int argc, char** argv, ViewOptions& options, st
     while (args.next())
     {
         if (args.isHelp()) return ViewParseResult::ShowHelp;
+        if (args.isVersion()) return ViewParseResult::ShowVersion;
         if (args.is("-O"))
             args.text(options.readerOptions, "an osgDB options string");
         else if (args.is("--size"))
@@ -91,6 +92,8 @@ std::string viewUsage()
          << ViewOptions::maxFrames
          << " (default 1)\n"
             "  --strict           exit 8 if OSG detected any OpenGL error\n"
+            "  --version          print the version and exit\n"
+            "  -h, --help         print this help and exit\n"
             "\n"
             "Exit status (as osgrt-render's): 0 ok, 2 bad command line, 3 scene file not\n"
             "found, 4 scene unreadable or empty, 5 no window or OpenGL context, 6 read-back\n"

@@ -34,6 +34,7 @@ enum class ViewParseResult
 {
     Run,
     ShowHelp,
+    ShowVersion,
     Invalid
 };
 

@@ -11,6 +11,7 @@
 
 #include "cli/ArgumentCursor.h"
 #include "cli/SceneLoader.h"
+#include "cli/ToolVersion.h"
 #include "headless/FramebufferCapture.h"
 #include "headless/GLErrorCounter.h"
 #include "headless/GLInfo.h"
@@ -169,6 +170,9 @@ int main(int argc, char** argv)
     {
     case osgrt::ViewParseResult::ShowHelp:
         std::cout << osgrt::viewUsage();
+        return osgrt::RENDER_OK;
+    case osgrt::ViewParseResult::ShowVersion:
+        std::cout << osgrt::cli::versionText(program);
         return osgrt::RENDER_OK;
     case osgrt::ViewParseResult::Invalid:
         return osgrt::cli::reportUsageError(program, error);
