@@ -72,8 +72,12 @@ EOF
 checked=$(echo "$relations" | wc -l)
 
 # Manual pages: every tool installed has one, and debian/rules makes each one listed.
+# A backend osgrt-render runs (osgrt-render-egl, -osmesa) may share its page by a link.
 for tool in $(sed -n 's|^usr/bin/||p' "$debian/osgraytrace-tools.install"); do
-  grep -q "/$tool.1\$" "$debian/osgraytrace-tools.manpages" || fail "usr/bin/$tool has no manual page in debian/osgraytrace-tools.manpages"
+  grep -q "/$tool.1\$" "$debian/osgraytrace-tools.manpages" ||
+    grep -Eq "^usr/share/man/man1/[a-z-]+\.1\.gz usr/share/man/man1/$tool\.1\.gz\$" \
+      "$debian/osgraytrace-tools.links" 2>/dev/null ||
+    fail "usr/bin/$tool has no manual page in debian/osgraytrace-tools.manpages or .links"
 done
 for page in $(cat "$debian/osgraytrace-tools.manpages"); do
   name=$(basename "$page")
