@@ -27,13 +27,6 @@ namespace osgrt
 namespace
 {
 
-bool parseGLVersion(const std::string& text, int& major, int& minor)
-{
-    char trailing = 0;
-    return std::sscanf(text.c_str(), "%d.%d%c", &major, &minor, &trailing) == 2 && major >= 1 &&
-           minor >= 0;
-}
-
 std::string eglErrorName(EGLint error)
 {
     switch (error)
@@ -92,17 +85,7 @@ EGLGraphicsContext::EGLGraphicsContext(osg::GraphicsContext::Traits* traits)
         return;
     }
 
-    setState(new osg::State);
-    getState()->setGraphicsContext(this);
-    if (_traits->sharedContext.valid())
-    {
-        getState()->setContextID(_traits->sharedContext->getState()->getContextID());
-        incrementContextIDUsageCount(getState()->getContextID());
-    }
-    else
-    {
-        getState()->setContextID(osg::GraphicsContext::createNewContextID());
-    }
+    attachNewState();
 }
 
 EGLGraphicsContext::~EGLGraphicsContext()

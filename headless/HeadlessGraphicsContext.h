@@ -35,6 +35,13 @@ public:
     virtual std::string describeBackend() const = 0;
 
 protected:
+    /** Gives the context a new osg::State, with the shared context's ID when the traits name
+     * one, as osgViewer's own windows do; for the backends' constructors.*/
+    void attachNewState();
+
+    /** Reads the traits' glContextVersion ("MAJOR.MINOR", nothing after it).*/
+    static bool parseGLVersion(const std::string& text, int& major, int& minor);
+
     std::string _error;
 };
 

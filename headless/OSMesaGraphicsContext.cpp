@@ -6,7 +6,6 @@
 
 #include <GL/osmesa.h>
 
-#include <cstdio>
 #include <new>
 #include <sstream>
 
@@ -15,13 +14,6 @@ namespace osgrt
 
 namespace
 {
-
-bool parseGLVersion(const std::string& text, int& major, int& minor)
-{
-    char trailing = 0;
-    return std::sscanf(text.c_str(), "%d.%d%c", &major, &minor, &trailing) == 2 && major >= 1 &&
-           minor >= 0;
-}
 
 std::string describeRequest(int major, int minor, const osg::GraphicsContext::Traits& traits)
 {
@@ -45,17 +37,7 @@ OSMesaGraphicsContext::OSMesaGraphicsContext(osg::GraphicsContext::Traits* trait
         return;
     }
 
-    setState(new osg::State);
-    getState()->setGraphicsContext(this);
-    if (_traits->sharedContext.valid())
-    {
-        getState()->setContextID(_traits->sharedContext->getState()->getContextID());
-        incrementContextIDUsageCount(getState()->getContextID());
-    }
-    else
-    {
-        getState()->setContextID(osg::GraphicsContext::createNewContextID());
-    }
+    attachNewState();
 }
 
 std::string OSMesaGraphicsContext::describeBackend() const
