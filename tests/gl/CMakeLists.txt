@@ -85,7 +85,7 @@ osgrt_add_mutation_test(NAME mutation.headless_backends_reach_their_own_gl.prelo
   REJECT "^FAIL: --backend osmesa"
   COMMAND ${own_gl_command})
 
-# Both backends render the default scene, the cornell box and an animated pose alike
+# Both backends render every bundled scene (animated-shapes at a pose 1.2 s in) alike
 # (osgrt-diff needs OpenEXR 3, like the reference renderer).
 if(TARGET osgrt-diff)
   set(alike_command sh "${CMAKE_CURRENT_SOURCE_DIR}/headless_backends_render_alike.sh"

@@ -1,8 +1,8 @@
 #!/bin/sh
 # headless_backends_render_alike.sh OSGRT_RENDER OSGRT_DIFF SCENE_DIR WORKDIR
 #
-# osgrt-render --backend osmesa and --backend egl render the same frames of the default scene,
-# the cornell box and an animated scene (at a pose 1.2 s into its animation), through
+# osgrt-render --backend osmesa and --backend egl render the same frames of every bundled scene
+# (SCENE_DIR/*.osgt; animated-shapes at a pose 1.2 s into its animation), through
 # .raytrace, with no GL error (--strict); osgrt-diff then compares each pair with
 #   --fail 0.001: every sample within 1e-3, no pixel allowed over it.
 # Measured at 320x240 on Mesa 22.3.6's llvmpipe: at most 6 pixels of 76800 differ at all, by
@@ -35,7 +35,10 @@ draw() {
     grep "backend:\|GL errors" "$out.log" | sed "s/^/  [$backend $scene] /"
 }
 
-for scene in default cornell-box animated-shapes; do
+scene_count=0
+for scene_file in "$scenes"/*.osgt; do
+    scene=$(basename "$scene_file" .osgt)
+    scene_count=$((scene_count + 1))
     set -- --frames 1
     egl_time=0.4
     [ "${OSGRT_BACKEND_TEST_MUTATION:-}" = egl-later-frame ] && egl_time=0.45
@@ -52,6 +55,8 @@ for scene in default cornell-box animated-shapes; do
         fail "$scene: egl differs from osmesa by more than 1e-3"
     fi
 done
+# A wrong SCENE_DIR must not pass with nothing compared.
+[ "$scene_count" -ge 10 ] || fail "only $scene_count bundled scenes in $scenes (expected 10 or more)"
 
 if OSGRT_EGL_DEVICE=0 draw egl default "$workdir/default-device.exr" --frames 1; then
     grep -q "backend: egl (--backend egl): .*platform device 0 of " "$workdir/default-device.exr.log" ||
