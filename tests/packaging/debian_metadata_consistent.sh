@@ -3,7 +3,7 @@
 # version is the project's (a native package: no Debian revision); every relation on the patched
 # OSG (libopenscenegraph161, openscenegraph-plugin-exr, libopenscenegraph-dev) is a >= that
 # Debian's stock 3.6.5+dfsg1-8 and its binNMU +b2 do not satisfy and the patched build
-# 3.6.5+dfsg1-8+osgrt1 (packaging/build-osg-debs.sh) does, and the plugin and the tools have
+# (version: packaging/build-osg-debs.sh's defaults, today 3.6.5+dfsg1-8+osgrt1) does, and the plugin and the tools have
 # one; the control file has the fields the brief fixes and no address of any host; every tool the
 # tools package installs has a manual page that debian/rules generates.
 #
@@ -13,7 +13,13 @@ src=$1
 debian=$src/debian
 fail() { echo "FAIL: $*"; exit 1; }
 stock_versions="3.6.5+dfsg1-8 3.6.5+dfsg1-8+b2"
-patched_version=3.6.5+dfsg1-8+osgrt1
+# The patched build's version has one definition: packaging/build-osg-debs.sh's defaults.
+builder=$src/packaging/build-osg-debs.sh
+debian_default=$(sed -n 's/^debian_version=${OSGRT_OSG_DEBIAN_VERSION:-\([^}]*\)}$/\1/p' "$builder")
+suffix_default=$(sed -n 's/^local_suffix=${OSGRT_DEB_LOCAL_SUFFIX:-\([^}]*\)}$/\1/p' "$builder")
+[ -n "$debian_default" ] && [ -n "$suffix_default" ] ||
+  fail "cannot read the default debian_version and local_suffix of $builder"
+patched_version=$debian_default$suffix_default
 
 # The changelog, as dpkg-buildpackage reads it.
 # dpkg-parsechangelog only warns about a malformed entry: a warning fails here.
