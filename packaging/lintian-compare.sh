@@ -31,9 +31,16 @@ for package in $packages; do
     { echo "lintian-compare: cannot download $package=$version" >&2; exit 1; }
 done
 
-# One tag per line: "E: package: tag detail"; versions and the architecture are
-# not part of a tag's identity.
-normalise() { sed -n 's/^\([EWIPX]\): \([^ :]*\)\( [^:]*\)\{0,1\}: \(.*\)$/\1: \2: \4/p' | sort -u; }
+# One tag per line: "E: package: tag detail". Versions are not part of a tag's
+# identity: a relation's version in a detail ("Depends: libopenthreads21 (=
+# 3.6.5+dfsg1-8+osgrt1)") and the package versions themselves become VERSION,
+# so that only the tag and its object are compared.
+escape() { printf '%s\n' "$1" | sed 's/[.]/\\&/g'; }
+version_pattern="$(escape "$deb_version")\|$(escape "$debian_version")\(+b[0-9]*\)\{0,1\}"
+normalise() {
+  sed -n 's/^\([EWIPX]\): \([^ :]*\)\( [^:]*\)\{0,1\}: \(.*\)$/\1: \2: \4/p' |
+    sed "s/($version_pattern)/(VERSION)/g; s/([<>=]* [^)]*)/(VERSION)/g; s/$version_pattern/VERSION/g" | sort -u
+}
 # shellcheck disable=SC2086
 lintian --tag-display-limit 0 $patched 2>&1 | tee "$results/patched.txt" | normalise >"$results/patched.tags" || true
 # shellcheck disable=SC2086
