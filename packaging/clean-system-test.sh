@@ -20,9 +20,8 @@ repo=$(cd "$(dirname "$0")/.." && pwd)
 sh "$repo/packaging/install-packaging-deps.sh"
 results=${1:-$repo/build/clean-system}
 build=${OSGRT_BUILD_DIR:-$repo/build}
-render="$build/bin/osgrt-render"
-diff="$build/bin/osgrt-diff"
-for tool in "$render" "$diff"; do
+# compare-with-checkout.sh's tools, checked before the long run in the root.
+for tool in "$build/bin/osgrt-render" "$build/bin/osgrt-diff" "$build/bin/image_difference_check"; do
   [ -x "$tool" ] || { echo "clean-system-test: $tool is missing: run sh tools/configure-and-build.sh first" >&2; exit 1; }
 done
 command -v mmdebstrap >/dev/null || { echo "clean-system-test: mmdebstrap is missing (tools/install-deps.sh)" >&2; exit 1; }
@@ -71,37 +70,4 @@ mkdir -p "$results"
 cp -r "$work/results/." "$results/"
 echo "clean_system_seconds=$seconds" >>"$results/timings"
 
-# The same pictures from this checkout's build on the fork. osgrt-render on
-# both sides runs OSMesa from the same Mesa release: a tight threshold. The
-# viewer's window is RGBA8: the 8-bit quantisation plus the threshold the
-# host's home_view_matches_osgviewer uses.
-status=0
-summary="$results/summary.txt"
-compare() { # LABEL THRESHOLD A B
-  echo "$1 (idiff-style --fail $2):" >>"$summary"
-  if "$diff" --fail "$2" "$3" "$4" >"$work/compare.txt" 2>&1; then verdict=PASS; else verdict=FAIL; status=1; fi
-  sed 's/^/  /' "$work/compare.txt" >>"$summary"
-  echo "  => $verdict" >>"$summary"
-}
-{
-  echo "debian packages: $deb_version (series $series_hash)"
-  cat "$results/osg-versions.txt"
-  echo "project packages:"
-  sed 's/^/  /' "$results/project-debs.txt"
-} >"$summary"
-for scene in default cornell-box; do
-  if ! "$render" "$repo/scenes/$scene.osgt.raytrace" -o "$results/host-$scene.exr" --size 320x240 --home \
-    --strict >"$results/host-render-$scene.log" 2>&1; then
-    echo "FAIL: this checkout's osgrt-render on $scene" >>"$summary"
-    status=1
-    continue
-  fi
-  compare "osgrt-render in the root vs this checkout, $scene" 1e-3 \
-    "$results/host-$scene.exr" "$results/render-$scene.exr"
-  compare "osgviewer in the root vs this checkout's osgrt-render --home, $scene" 0.0025 \
-    "$results/host-$scene.exr" "$results/viewer-$scene.exr"
-done
-cat "$results/timings" >>"$summary"
-if [ "$status" -eq 0 ]; then echo "clean-system-test: PASS" >>"$summary"; else echo "clean-system-test: FAIL" >>"$summary"; fi
-cat "$summary"
-exit "$status"
+sh "$repo/packaging/clean-system/compare-with-checkout.sh" "$results"
