@@ -6,9 +6,8 @@
 #
 # - patched: the .debs of packaging/build-osg-debs.sh and their -dbgsym .debs;
 # - stock: Debian's source with Debian's series only, configured by its
-#   debian/rules and built here for just those libraries (Debian's own debug
-#   symbols live in an archive these machines cannot reach), cached by the
-#   Debian version and this script;
+#   debian/rules and built here for just those libraries
+#   (packaging/build-osg-stock-libs.sh, cached);
 # - plus abipkgdiff of Debian's published binary packages (apt-get download)
 #   against the patched ones: ELF symbols only, since no debug package of
 #   Debian's build is at hand, but against the very files distributions ship.
@@ -24,45 +23,16 @@ sh "$repo/packaging/install-packaging-deps.sh"
 results=${1:-$repo/build/abi-check}
 cache=${OSGRT_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/osgraytrace}
 jobs=${OSGRT_JOBS:-$(nproc)}
-# The libraries of the series' reach: patch 0001 changes a public header of
-# libosg (included by all of them), 0004 libosgViewer; osgDB loads the exr
-# plugin; the rest are osgViewer's dependencies.
-libraries="OpenThreads osg osgDB osgUtil osgGA osgText osgViewer"
-
 command -v abidiff >/dev/null || { echo "abi-check: abidiff is missing (tools/install-deps.sh installs abigail-tools)" >&2; exit 1; }
-debs=$(sh "$repo/packaging/build-osg-debs.sh" | tail -n 1)
-. "$debs/build-info"
-
-key=$( (echo "$debian_version"; cat "$0") | sha256sum | cut -c1-16)
-stock="$cache/osg-abi-stock-$key"
-if [ ! -f "$stock/.osgrt-complete" ]; then
-  exec 9>"$cache/.debs.lock"
-  flock 9
-  dsc="$cache/downloads/openscenegraph_$(echo "$debian_version" | sed 's/^[0-9]*://').dsc"
-  rm -rf "$stock"
-  mkdir -p "$stock"
-  src="$stock/openscenegraph"
-  echo "abi-check: building stock $debian_version's $libraries with Debian's configuration" >&2
-  dpkg-source --no-check -x "$dsc" "$src" >&2
-  # dpkg-buildpackage exports dpkg-buildflags' flags; debian/rules adds CPPFLAGS
-  # to them; dh_auto_configure passes Debian's CMake options.
-  eval "$(dpkg-buildflags --export=sh)"
-  ccache_path=""
-  if command -v ccache >/dev/null 2>&1; then
-    export CCACHE_DIR="$cache/ccache-debs"
-    ccache_path="/usr/lib/ccache:"
-  fi
-  (cd "$src" && PATH="$ccache_path$PATH" DEB_BUILD_OPTIONS="parallel=$jobs nocheck" \
-     debian/rules override_dh_auto_configure) >"$stock/configure.log" 2>&1 ||
-    { tail -n 40 "$stock/configure.log" >&2; exit 1; }
-  obj=$(ls -d "$src"/obj-*)
-  # shellcheck disable=SC2086
-  (cd "$src" && PATH="$ccache_path$PATH" cmake --build "$obj" --parallel "$jobs" --target $libraries) \
-    >"$stock/build.log" 2>&1 || { tail -n 40 "$stock/build.log" >&2; exit 1; }
-  echo "$debian_version" >"$stock/.osgrt-complete"
-fi
+# The stock side first: it needs only Debian's source, so it can be built while
+# build-osg-debs.sh is still building.
+stock=$(sh "$repo/packaging/build-osg-stock-libs.sh" | tail -n 1)
+libraries=$(cat "$stock/libraries")
 src="$stock/openscenegraph"
 obj=$(ls -d "$src"/obj-*)
+
+debs=$(sh "$repo/packaging/build-osg-debs.sh" | tail -n 1)
+. "$debs/build-info"
 
 rm -rf "$results"
 mkdir -p "$results/patched"
@@ -72,6 +42,19 @@ for package in libopenthreads21 libopenscenegraph161 libopenthreads-dev libopens
   done
 done
 patched_lib=$(ls -d "$results"/patched/usr/lib/*-linux-gnu)
+# dh_dwz moved the DWARF shared by the libraries into one multifile, which each
+# .debug file names by its absolute installed path (.gnu_debugaltlink,
+# /usr/lib/debug/.dwz/...): not where the packages are unpacked here. libabigail
+# also finds it by its build ID under --d2, so link it there. Without it abidiff
+# reads no types of the patched side and reports no change at all.
+for multifile in "$results"/patched/usr/lib/debug/.dwz/*/*.debug; do
+  [ -f "$multifile" ] || continue
+  id=$(readelf -n "$multifile" | sed -n 's/^ *Build ID: *//p')
+  [ -n "$id" ] || { echo "abi-check: no build ID in $multifile" >&2; exit 1; }
+  mkdir -p "$results/patched/usr/lib/debug/.build-id/$(echo "$id" | cut -c1-2)"
+  ln -sf "$(realpath "$multifile")" \
+    "$results/patched/usr/lib/debug/.build-id/$(echo "$id" | cut -c1-2)/$(echo "$id" | cut -c3-).debug"
+done
 report="$results/report.txt"
 : >"$report"
 status=0
@@ -82,9 +65,34 @@ for library in $libraries; do
   [ -e "$patched_so" ] || { echo "FAIL: no $soname in the patched packages" >>"$report"; status=1; continue; }
   out="$results/abidiff-$library.txt"
   # --hd: only the types of the installed public headers count, as for users.
-  abidiff --d2 "$results/patched/usr/lib/debug" \
-    --hd1 "$src/include" --hd1 "$obj/include" --hd2 "$results/patched/usr/include" \
+  # --fail-no-debug-info: without DWARF on either side abidiff would silently
+  # compare ELF symbols only.
+  raw="$results/abidiff-$library-unsuppressed.txt"
+  abidiff_options="--fail-no-debug-info --d2 $results/patched/usr/lib/debug
+    --hd1 $src/include --hd1 $obj/include --hd2 $results/patched/usr/include"
+  # shellcheck disable=SC2086
+  abidiff $abidiff_options "$stock_so" "$patched_so" >"$raw" 2>&1 || true
+  # shellcheck disable=SC2086
+  abidiff --suppressions "$repo/packaging/abi-suppressions.txt" $abidiff_options \
     "$stock_so" "$patched_so" >"$out" 2>&1 && code=0 || code=$?
+  # The suppressions' guard: a virtual member function abidiff saw inserted must
+  # take a vtable slot that a function of the same name has in the stock library
+  # (an override), never a new one.
+  overrides=""
+  new_slots=""
+  inserted=$(sed -n "s/.*'method virtual [^']*::\([A-Za-z_][A-Za-z0-9_]*\)(.*, virtual at voffset \([0-9]*\)\/.*/\1 \2/p" "$raw" | sort -u)
+  if [ -n "$inserted" ]; then
+    abidw "$stock_so" >"$results/stock-$library.abixml" 2>/dev/null
+    while read -r name slot; do
+      if grep -A1 "vtable-offset='$slot'" "$results/stock-$library.abixml" | grep -q "function-decl name='$name'"; then
+        overrides="$overrides $name@$slot"
+      else
+        new_slots="$new_slots $name@$slot"
+      fi
+    done <<EOF_INSERTED
+$inserted
+EOF_INSERTED
+  fi
   # abidiff's exit status is a bit field: 1 tool error, 2 usage, 4 ABI change,
   # 8 incompatible change. Additions alone set 4; removals and changes are read
   # from its summary lines.
@@ -92,13 +100,20 @@ for library in $libraries; do
   bad=$(echo "$summary" | awk '{ for (i = 1; i < NF; i++) if (($(i + 1) == "Removed" || $(i + 1) == "Changed" || $(i + 1) ~ /^Changed/) && $i != "0") print }')
   types=$(grep -c 'type.*changed\|size of .* changed\|offset changed' "$out" || true)
   verdict=PASS
-  if [ $((code & 3)) -ne 0 ] || [ $((code & 8)) -ne 0 ] || [ -n "$bad" ] || [ "$types" -ne 0 ]; then
+  if [ $((code & 3)) -ne 0 ] || [ $((code & 8)) -ne 0 ] || [ -n "$bad" ] || [ "$types" -ne 0 ] ||
+    [ -n "$new_slots" ]; then
     verdict=FAIL
     status=1
   fi
   {
     echo "$library ($soname): abidiff exit $code: $verdict"
     echo "$summary" | sed 's/^ */  /'
+    if [ -n "$overrides$new_slots" ]; then
+      echo "  unsuppressed:"
+      grep -E 'changes summary' "$raw" | sed 's/^ */    /'
+      [ -z "$overrides" ] || echo "  virtual functions inserted in a slot stock has (overrides):$overrides"
+      [ -z "$new_slots" ] || echo "  virtual functions inserted in a NEW vtable slot:$new_slots"
+    fi
     [ "$verdict" = PASS ] || sed 's/^/    /' "$out"
     grep -A3 'Added function' "$out" | sed 's/^/    /' || true
   } >>"$report"
