@@ -7,3 +7,9 @@ osgrt_add_test(NAME debian_install_files_cover_cmake_install
 osgrt_add_test(NAME debian_metadata_consistent
   COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/debian_metadata_consistent.sh" "${PROJECT_SOURCE_DIR}"
   LABELS packaging TIMEOUT 60)
+# The packaging commands (packaging/) are too slow for CI: their report in docs/packaging.md is
+# checked against the current series instead.
+osgrt_add_test(NAME packaging_report_matches_series
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/packaging_report_matches_series.sh"
+  ENVIRONMENT "OSGRT_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+  LABELS packaging TIMEOUT 30)
