@@ -71,10 +71,16 @@ for library in $libraries; do
   abidiff_options="--fail-no-debug-info --d2 $results/patched/usr/lib/debug
     --hd1 $src/include --hd1 $obj/include --hd2 $results/patched/usr/include"
   # shellcheck disable=SC2086
-  abidiff $abidiff_options "$stock_so" "$patched_so" >"$raw" 2>&1 || true
-  # shellcheck disable=SC2086
-  abidiff --suppressions "$repo/packaging/abi-suppressions.txt" $abidiff_options \
-    "$stock_so" "$patched_so" >"$out" 2>&1 && code=0 || code=$?
+  abidiff $abidiff_options "$stock_so" "$patched_so" >"$raw" 2>&1 && raw_code=0 || raw_code=$?
+  if [ "$raw_code" -eq 0 ]; then
+    # No change at all: the suppressions cannot alter the verdict.
+    cp "$raw" "$out"
+    code=0
+  else
+    # shellcheck disable=SC2086
+    abidiff --suppressions "$repo/packaging/abi-suppressions.txt" $abidiff_options \
+      "$stock_so" "$patched_so" >"$out" 2>&1 && code=0 || code=$?
+  fi
   # The suppressions' guard: a virtual member function abidiff saw inserted must
   # take a vtable slot that a function of the same name has in the stock library
   # (an override), never a new one.
