@@ -4,6 +4,7 @@
 #include "scene_layout.glsl"
 #include "scene_trace.glsl"
 #include "shared_values.glsl"
+#include "traversal_counters.glsl"
 
 /// The debug= value, an OSGRT_DEBUG_* code (shared_values.glsl).
 uniform int osgrt_debugOutput;
@@ -16,9 +17,16 @@ uniform int osgrt_debugOutput;
 ///                         -1, -1, -1 when the ray hits nothing
 ///   reflection-origin:    the origin in world coordinates (the rebasing undone in float)
 ///   reflection-direction: the unit direction
+///   traversal-counts:     traversal steps, BVH nodes fetched, ray/triangle tests, summed over
+///                         all the rays (traversal_counters.glsl)
 vec4 debugOutputValue(vec3 origin, vec3 direction, int rayCount, RayHit firstHit)
 {
     float rays = -float(rayCount);
+#ifdef OSGRT_TRAVERSAL_COUNTERS
+    if (osgrt_debugOutput == OSGRT_DEBUG_TRAVERSAL_COUNTS)
+        return vec4(float(osgrt_traversalSteps), float(osgrt_nodeFetches),
+                    float(osgrt_triangleTests), rays);
+#endif
     if (osgrt_debugOutput == OSGRT_DEBUG_REFLECTION_ORIGIN)
         return vec4(origin + osgrt_sceneOrigin, rays);
     if (osgrt_debugOutput != OSGRT_DEBUG_FIRST_HIT) return vec4(direction, rays);

@@ -164,7 +164,8 @@
 //   +0  box min.xyz, int first
 //   +1  box max.xyz, int count
 //   count = 0: an inner node; its children are nodes first and first + 1.
-//   count >= 1: a leaf over triangles first .. first + count - 1 (count <= 4).
+//   count >= 1: a leaf over triangles first .. first + count - 1 (count <= 4, so that the
+//   traversal stack can keep a node as first << OSGRT_BVH_STACK_COUNT_BITS | count).
 //   Indices are absolute: node k is at slots 2k, 2k + 1; triangle indices are the buffers' own.
 //   Every geometry's tree is one contiguous run of nodes, its root first (the instance record
 //   names it); a parent precedes its children. Boxes are in the stored frame, rounded outwards

@@ -5,6 +5,7 @@
 #include "ray_offset.glsl"
 #include "scene_layout.glsl"
 #include "shared_values.glsl"
+#include "traversal_counters.glsl"
 
 /// Bounce limit (docs/shading-model.md §5 maxDepth; 0 = no reflections). At most
 /// OSGRT_MAX_BOUNCES, the loop bound GLSL needs to be constant.
@@ -65,6 +66,7 @@ bool nearestInTriangles(vec3 origin, vec3 direction, int first, int count, int d
                         inout RayHit hit)
 {
     bool found = false;
+    osgrt_countWork(osgrt_triangleTests, count);
     for (int i = first; i < first + count; ++i)
     {
         float t;
@@ -90,6 +92,7 @@ bool closestHitSpheres(vec3 origin, vec3 direction, inout RayHit hit)
 {
     for (int d = 0; d < osgrt_drawableCount; ++d)
     {
+        osgrt_countWork(osgrt_traversalSteps, 1);
         SceneInstance instance = fetchInstance(d);
         if (!rayMayHitSphere(origin, direction, instance.sphereCentre, instance.sphereRadius,
                              hit.t))

@@ -15,7 +15,8 @@ add_library(osgrt_bench STATIC
   ReportFormat.cpp
   SceneViews.cpp
   Spread.cpp
-  TimedRender.cpp)
+  TimedRender.cpp
+  TraversalCounts.cpp)
 target_compile_definitions(osgrt_bench PRIVATE
   OSGRT_BENCH_SCENE_FOLDER="${PROJECT_SOURCE_DIR}/scenes"
   OSGRT_BENCH_VIEWS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/scene-views.txt")

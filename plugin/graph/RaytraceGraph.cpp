@@ -8,6 +8,7 @@
 #include "graph/PassTwoCopy.h"
 #include "graph/RebasedViewCallback.h"
 #include "graph/ShaderUniformNames.h"
+#include "options/SharedGlslConstants.h"
 
 #include <osg/BlendEquation>
 #include <osg/BlendFunc>
@@ -49,6 +50,16 @@ void setDebugOutputState(osg::StateSet& state, DebugOutput output)
     state.addUniform(new osg::Uniform(uniformName::debugOutput, shaderCode(output)));
     if (output != DebugOutput::Off)
         state.setMode(GL_BLEND, osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE);
+    // The counters cost registers and adds on every step: only this output's program has them
+    // (`#pragma import_defines` in shaders/traversal_counters.glsl).
+    if (output == DebugOutput::TraversalCounts) state.setDefine(traversalCountersDefine);
+}
+
+/// Each disabled speed-up's define: OSG compiles the program variant that lacks it.
+void setDisabledSpeedUps(osg::StateSet& state, const std::vector<TracerSpeedUp>& disabled)
+{
+    for (TracerSpeedUp speedUp : disabled)
+        state.setDefine(glslDisableDefine(speedUp));
 }
 
 } // namespace
@@ -95,6 +106,7 @@ RaytraceGraph buildRaytraceGraph(osg::Node& model, const CollectedScene& collect
         state->addUniform(control);
     }
     setDebugOutputState(*state, options.debug);
+    setDisabledSpeedUps(*state, options.disabled);
     osg::ref_ptr<osg::Uniform> background =
         new osg::Uniform(uniformName::backgroundColor, defaultClearColor);
     background->setDataVariance(osg::Object::DYNAMIC);

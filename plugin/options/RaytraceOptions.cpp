@@ -1,5 +1,6 @@
 #include "options/RaytraceOptions.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -60,6 +61,11 @@ const char* const accelerationNames[] = {
 
 const char* const debugOutputNames[] = {
 #define OSGRT_DEBUG_OUTPUT(enumerator, name) name,
+#include "options/OptionValues.def"
+};
+
+const char* const tracerSpeedUpNames[] = {
+#define OSGRT_TRACER_SPEEDUP(enumerator, name) name,
 #include "options/OptionValues.def"
 };
 
@@ -143,6 +149,13 @@ const char* accelerationStructureName(AccelerationStructure accel)
     return nameIn(accelerationNames, accel);
 }
 
+const char* tracerSpeedUpName(TracerSpeedUp speedUp)
+{
+    // Not a uniform's code: only its position in the table.
+    const std::size_t at = std::size_t(speedUp);
+    return at < std::size(tracerSpeedUpNames) ? tracerSpeedUpNames[at] : "";
+}
+
 const std::vector<RenderMode>& allRenderModes()
 {
     static const std::vector<RenderMode> modes = {
@@ -180,6 +193,15 @@ const std::vector<DebugOutput>& allDebugOutputs()
     return outputs;
 }
 
+const std::vector<TracerSpeedUp>& allTracerSpeedUps()
+{
+    static const std::vector<TracerSpeedUp> speedUps = {
+#define OSGRT_TRACER_SPEEDUP(enumerator, name) TracerSpeedUp::enumerator,
+#include "options/OptionValues.def"
+    };
+    return speedUps;
+}
+
 std::string joinedNames(const std::vector<RenderMode>& values, const std::string& separator)
 {
     return join(values, renderModeName, separator);
@@ -199,6 +221,11 @@ std::string joinedNames(const std::vector<AccelerationStructure>& values,
 std::string joinedNames(const std::vector<DebugOutput>& values, const std::string& separator)
 {
     return join(values, debugOutputName, separator);
+}
+
+std::string joinedNames(const std::vector<TracerSpeedUp>& values, const std::string& separator)
+{
+    return join(values, tracerSpeedUpName, separator);
 }
 
 const char* intersectionGlslFunction(IntersectionMethod method)
@@ -234,10 +261,11 @@ bool applyRaytraceOptions(const std::string& text, RaytraceOptions& options, std
     const std::string methods = joinedNames(allIntersectionMethods(), "|");
     const std::string accels = joinedNames(allAccelerationStructures(), "|");
     const std::string outputs = joinedNames(allDebugOutputs(), "|");
-    const std::string accepted = "accepted: depth=" + std::to_string(minimumDepth) + ".." +
-                                 std::to_string(maximumDepth) + ", mode=" + modes +
-                                 ", method=" + methods + ", accel=" + accels +
-                                 ", reflect=NAME_GLOB:COEF, debug=" + outputs + ", stats";
+    const std::string speedUps = joinedNames(allTracerSpeedUps(), "|");
+    const std::string accepted =
+        "accepted: depth=" + std::to_string(minimumDepth) + ".." + std::to_string(maximumDepth) +
+        ", mode=" + modes + ", method=" + methods + ", accel=" + accels +
+        ", reflect=NAME_GLOB:COEF, debug=" + outputs + ", disable=" + speedUps + ", stats";
     for (const std::string& token : tokens(text))
     {
         if (token == "stats")
@@ -296,6 +324,22 @@ bool applyRaytraceOptions(const std::string& text, RaytraceOptions& options, std
                 return false;
             }
         }
+        else if (key == "disable")
+        {
+            TracerSpeedUp speedUp;
+            if (!findNamed(allTracerSpeedUps(), tracerSpeedUpName, value, speedUp))
+            {
+                error = bad + "disable must name one of " + speedUps;
+                return false;
+            }
+            // Kept once each and in table order, so that equal settings describe alike.
+            std::vector<TracerSpeedUp>& disabled = options.disabled;
+            if (std::find(disabled.begin(), disabled.end(), speedUp) == disabled.end())
+            {
+                disabled.push_back(speedUp);
+                std::sort(disabled.begin(), disabled.end());
+            }
+        }
         else if (key == "reflect")
         {
             ReflectRule rule;
@@ -323,6 +367,8 @@ std::string describeRaytraceOptions(const RaytraceOptions& options)
                        " method=" + intersectionMethodName(options.method) +
                        " accel=" + accelerationStructureName(options.accel) +
                        " debug=" + debugOutputName(options.debug);
+    for (TracerSpeedUp speedUp : options.disabled)
+        text += std::string(" disable=") + tracerSpeedUpName(speedUp);
     for (const ReflectRule& rule : options.reflectRules)
         text += " reflect=" + rule.nameGlob + ":" + coefficientText(rule.coefficient);
     if (options.stats) text += " stats";

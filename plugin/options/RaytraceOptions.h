@@ -42,6 +42,13 @@ enum class DebugOutput
 #include "options/OptionValues.def"
 };
 
+/// A speed-up of the tracer that `disable=` can switch off, to measure it (OptionValues.def).
+enum class TracerSpeedUp
+{
+#define OSGRT_TRACER_SPEEDUP(enumerator, name) enumerator,
+#include "options/OptionValues.def"
+};
+
 /// Everything the pseudo-loader accepts, with its defaults.
 struct RaytraceOptions
 {
@@ -56,6 +63,8 @@ struct RaytraceOptions
     /// Print the packing statistics (PackStats::report), one notice per line, stage "pack".
     bool stats = false;
     DebugOutput debug = DebugOutput::Off;
+    /// Speed-ups compiled out (disable=), each once, in allTracerSpeedUps() order.
+    std::vector<TracerSpeedUp> disabled;
 };
 
 constexpr int minimumDepth = 0;
@@ -68,11 +77,13 @@ const char* renderModeName(RenderMode mode);
 const char* intersectionMethodName(IntersectionMethod method);
 const char* debugOutputName(DebugOutput output);
 const char* accelerationStructureName(AccelerationStructure accel);
+const char* tracerSpeedUpName(TracerSpeedUp speedUp);
 /// Every value, in OptionValues.def order: the runtime keys cycle modes and methods in it.
 const std::vector<RenderMode>& allRenderModes();
 const std::vector<IntersectionMethod>& allIntersectionMethods();
 const std::vector<AccelerationStructure>& allAccelerationStructures();
 const std::vector<DebugOutput>& allDebugOutputs();
+const std::vector<TracerSpeedUp>& allTracerSpeedUps();
 /// The values joined by `separator`, e.g. "bvh|spheres" or "bvh, spheres".
 std::string joinedNames(const std::vector<RenderMode>& values, const std::string& separator);
 std::string joinedNames(const std::vector<IntersectionMethod>& values,
@@ -80,6 +91,7 @@ std::string joinedNames(const std::vector<IntersectionMethod>& values,
 std::string joinedNames(const std::vector<AccelerationStructure>& values,
                         const std::string& separator);
 std::string joinedNames(const std::vector<DebugOutput>& values, const std::string& separator);
+std::string joinedNames(const std::vector<TracerSpeedUp>& values, const std::string& separator);
 
 /// The int a value's uniform carries to the shaders: its position in OptionValues.def.
 constexpr int shaderCode(RenderMode mode)
@@ -120,9 +132,10 @@ std::vector<IntersectionMethod> methodsSharingPackedData(IntersectionMethod meth
 bool applyRaytraceOptions(const std::string& text, RaytraceOptions& options, std::string& error);
 
 /// Every setting spelled as an option string that applyRaytraceOptions parses back to the same
-/// settings: "depth=4 mode=fixed-reflective method=watertight accel=bvh debug=off", then each
-/// reflect= rule in order (the coefficient as the shortest decimal that reads back to the same
-/// float), then "stats" when set. The tools print it, so that their settings can be compared.
+/// settings: "depth=4 mode=fixed-reflective method=watertight accel=bvh debug=off", then
+/// disable=NAME for each speed-up compiled out, then each reflect= rule in order (the coefficient
+/// as the shortest decimal that reads back to the same float), then "stats" when set. The tools
+/// print it, so that their settings can be compared.
 std::string describeRaytraceOptions(const RaytraceOptions& options);
 
 /// True when `text` looks like raytrace parameters rather than a file extension: every

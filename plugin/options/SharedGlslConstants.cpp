@@ -44,6 +44,19 @@ std::string glslConstantName(DebugOutput output)
     return constantName("OSGRT_DEBUG_", debugOutputName(output));
 }
 
+std::string glslDisableDefine(TracerSpeedUp speedUp)
+{
+    return constantName("OSGRT_DISABLE_", tracerSpeedUpName(speedUp));
+}
+
+std::vector<std::string> shaderDefineNames()
+{
+    std::vector<std::string> names = {traversalCountersDefine};
+    for (TracerSpeedUp speedUp : allTracerSpeedUps())
+        names.push_back(glslDisableDefine(speedUp));
+    return names;
+}
+
 const std::vector<SharedGlslConstant>& sharedGlslConstants()
 {
     static const std::vector<SharedGlslConstant> constants = []

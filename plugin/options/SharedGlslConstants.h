@@ -24,6 +24,19 @@ std::string glslConstantName(IntersectionMethod method);
 std::string glslConstantName(AccelerationStructure accel);
 std::string glslConstantName(DebugOutput output);
 
+/// The preprocessor name that compiles a speed-up out of pass 2's program: OSGRT_DISABLE_ and
+/// the option value in capitals with '-' as '_' (OSGRT_DISABLE_STACK_LINKS).
+std::string glslDisableDefine(TracerSpeedUp speedUp);
+
+/// The preprocessor name that compiles shaders/traversal_counters.glsl's counters in, for
+/// debug=traversal-counts only.
+constexpr const char* traversalCountersDefine = "OSGRT_TRAVERSAL_COUNTERS";
+
+/// Every preprocessor name the graph may set on pass 2's StateSet (osg::StateSet::setDefine),
+/// each of which a shader must import with `#pragma import_defines` or OSG does not pass it on
+/// (raytrace.program_uniforms_match_graph checks that).
+std::vector<std::string> shaderDefineNames();
+
 /// The bounce loop's bound, maximumDepth.
 constexpr const char* maxBouncesGlslName = "OSGRT_MAX_BOUNCES";
 

@@ -26,6 +26,7 @@ const std::vector<LayoutGlslConstant>& layoutGlslConstants()
         {"OSGRT_BVH_NODE_SLOTS", layout::bvhNodeSlots, false},
         {"OSGRT_INSTANCE_SLOTS", layout::instanceSlots, false},
         {"OSGRT_BVH_STACK_SIZE", layout::bvhStackSize, false},
+        {"OSGRT_BVH_STACK_COUNT_BITS", layout::bvhStackCountBits, false},
 
         // Field slots within a record: OSGRT_<KIND>_<FIELD> is layout::<kind>::<field>.
         {"OSGRT_LIGHT_POSITION", layout::light::position, false},

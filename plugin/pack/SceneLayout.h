@@ -39,6 +39,12 @@ constexpr int instanceSlots = 8;
 /// Entries of the GLSL traversal stack: the top-level depth plus the deepest bottom-level depth
 /// may not exceed it.
 constexpr int bvhStackSize = 64;
+/// Triangles in a bottom-level leaf at most (the BVH builder's leaf size; ScenePacker.cpp checks
+/// it), and the bits of a traversal stack entry that hold a pushed node's count: the shader keeps
+/// first << bvhStackCountBits | count (shaders/bvh_traverse.glsl, osgrt_stackEntry).
+constexpr int bvhMaxLeafTriangles = 4;
+constexpr int bvhStackCountBits = 3;
+static_assert((1 << bvhStackCountBits) > bvhMaxLeafTriangles, "a leaf count must fit its bits");
 
 /// Field slots within an instance record.
 namespace instance

@@ -1,6 +1,7 @@
 #include "pack/ScenePacker.h"
 
 #include "accel/BottomLevel.h"
+#include "accel/BvhBuilder.h"
 #include "accel/InstanceTable.h"
 #include "pack/LayoutWriters.h"
 #include "pack/SceneLayout.h"
@@ -15,6 +16,11 @@
 
 namespace osgrt
 {
+
+// The bottom level is built with the default settings; the shader's stack keeps a leaf's count
+// in layout::bvhStackCountBits bits.
+static_assert(BvhBuildSettings{}.maxLeafSize <= layout::bvhMaxLeafTriangles,
+              "bottom-level leaves larger than the layout allows");
 
 namespace
 {

@@ -32,6 +32,8 @@ endforeach()
 
 # The layout test sees a hand-written constant or sampler, an undeclared name and a wrong record
 # heading (the shaders broken through OSGRT_SHADER_DIR; ';' is \x3b to CMake's lists).
+# The shader define names of the option table (options/SharedGlslConstants.h).
+target_link_libraries(pack_layout_constants_match_glsl PRIVATE osgRaytrace::options)
 set(layout_test $<TARGET_FILE:pack_layout_constants_match_glsl>)
 osgrt_add_mutation_test(NAME mutation.pack_layout_constants.hand_written_constant
   SHADER scene_layout.glsl

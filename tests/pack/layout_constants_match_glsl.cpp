@@ -7,8 +7,9 @@
 //   order) and the buffer table's samplers in table order, and nothing else;
 // - no hand-written shader (shaders/*.glsl) declares an int OSGRT_ constant, an OSGRT_ macro or
 //   a samplerBuffer of its own;
-// - every OSGRT_ name the shaders' code uses is declared by a generated file, or is one of the
-//   GLSL-only float constants a shader declares for itself (ray_offset.glsl's), never both;
+// - every OSGRT_ name the shaders' code uses is declared by a generated file, is a preprocessor
+//   name the graph sets (options' shaderDefineNames()), or is one of the GLSL-only float
+//   constants a shader declares for itself (ray_offset.glsl's), never both;
 // - the layout comment of scene_layout.glsl agrees: its buffer table names the buffer table's
 //   samplers and texel formats in order, each record heading "N slots (B bytes) [NAME]" has
 //   N = NAME's generated value and B = 16 N, and every bracketed name is a generated one;
@@ -16,6 +17,7 @@
 
 #include "CollectTestSupport.h"
 
+#include <options/SharedGlslConstants.h>
 #include <pack/LayoutGlslConstants.h>
 #include <pack/PackedBufferTable.h>
 #include <pack/SceneLayout.h>
@@ -266,7 +268,12 @@ int main()
                                constant.first + " is declared once by the generated files");
             generatedValues[constant.first] = constant.second;
         }
-    checkHandWrittenShaders(generatedNames);
+    // The preprocessor names the graph sets on pass 2's StateSet come from C++ too (the shaders
+    // import them with #pragma import_defines; raytrace.program_uniforms_match_graph checks that).
+    std::set<std::string> knownNames = generatedNames;
+    for (const std::string& define : osgrt::shaderDefineNames())
+        knownNames.insert(define);
+    checkHandWrittenShaders(knownNames);
     checkLayoutComment(sceneLayout, generatedValues);
     checkUniformDeclarations(sceneLayout);
     return osgrt_test::finishChecks("layout_constants_match_glsl");

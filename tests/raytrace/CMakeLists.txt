@@ -64,8 +64,9 @@ osgrt_add_test(NAME raytrace_shared_values_match_glsl
   NEEDS_FORK LABELS raytrace)
 
 # The uniform names and types the program declares against those the graph sets.
+# The option table's define names (options/); the plugin itself is loaded at run time.
 osgrt_add_headless_executable(NAME program_uniforms_match_graph
-  SOURCES program_uniforms_match_graph.cpp)
+  SOURCES program_uniforms_match_graph.cpp LINK osgRaytrace::options)
 osgrt_add_test(NAME raytrace_program_uniforms_match_graph
   COMMAND program_uniforms_match_graph "${scenes}/default.osgt"
   NEEDS_FORK LABELS raytrace)
@@ -297,5 +298,18 @@ if(TARGET osgrt_bench)
   osgrt_add_test(NAME raytrace_debug_output_matches_reference_rays_facing_mirrors
     COMMAND debug_output_matches_reference_rays "${scenes}/facing-mirrors.osgt"
             -0.35,-0.9,0.9,0,0.98,0.55,0,0,1
+    NEEDS_FORK LABELS raytrace)
+  # debug=traversal-counts against a CPU walk of the same packed scene, both structures.
+  osgrt_add_headless_executable(NAME traversal_counts_match_cpu_walk
+    SOURCES traversal_counts_match_cpu_walk.cpp LINK osgrt_bench osgRaytrace::pack)
+  # Both structures, and the BVH with stack-links off (pops fetch again).
+  osgrt_add_test(NAME raytrace_traversal_counts_match_cpu_walk_bvh
+    COMMAND traversal_counts_match_cpu_walk "${scenes}/default.osgt" "accel=bvh"
+    NEEDS_FORK LABELS raytrace)
+  osgrt_add_test(NAME raytrace_traversal_counts_match_cpu_walk_bvh_without_stack_links
+    COMMAND traversal_counts_match_cpu_walk "${scenes}/default.osgt" "accel=bvh disable=stack-links"
+    NEEDS_FORK LABELS raytrace)
+  osgrt_add_test(NAME raytrace_traversal_counts_match_cpu_walk_spheres
+    COMMAND traversal_counts_match_cpu_walk "${scenes}/default.osgt" "accel=spheres"
     NEEDS_FORK LABELS raytrace)
 endif()

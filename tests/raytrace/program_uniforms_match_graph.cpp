@@ -5,10 +5,13 @@
 // sources scanned for `uniform TYPE NAME;`. Each uniform the graph sets must be
 // declared with its type (a sampler takes its texture unit as an int), and each one declared must
 // be set. A rename on one side only (graph/ShaderUniformNames.h, pack/SceneLayout.h or a shader)
-// fails here.
-// usage: raytrace_program_uniforms_match_graph SCENE (needs OSG_LIBRARY_PATH to find the plugin)
+// fails here. Likewise every preprocessor name the graph may set (shaderDefineNames() of
+// options/SharedGlslConstants.h) must be imported by a shader with `#pragma import_defines`, or OSG
+// would not pass it on. usage: raytrace_program_uniforms_match_graph SCENE (needs OSG_LIBRARY_PATH
+// to find the plugin)
 
 #include "headless/HeadlessViewer.h"
+#include "options/SharedGlslConstants.h"
 
 #include <osg/NodeVisitor>
 #include <osg/Program>
@@ -19,6 +22,7 @@
 #include <iostream>
 #include <map>
 #include <regex>
+#include <set>
 
 namespace
 {
@@ -94,14 +98,27 @@ int main(int argc, char** argv)
     if (!graph.program) return 1;
 
     std::map<std::string, std::string> declared;
+    std::set<std::string> imported;
     static const std::regex declaration("\\buniform\\s+(\\w+)\\s+(\\w+)\\s*;");
+    static const std::regex importDefines("#pragma\\s+import_defines\\s*\\(([^)]*)\\)");
+    static const std::regex word("\\w+");
     for (unsigned int i = 0; i < graph.program->getNumShaders(); ++i)
     {
         const std::string source = graph.program->getShader(i)->getShaderSource();
         for (std::sregex_iterator it(source.begin(), source.end(), declaration), end; it != end;
              ++it)
             declared[(*it)[2]] = (*it)[1];
+        for (std::sregex_iterator it(source.begin(), source.end(), importDefines), end; it != end;
+             ++it)
+        {
+            const std::string names = (*it)[1];
+            for (std::sregex_iterator name(names.begin(), names.end(), word); name != end; ++name)
+                imported.insert(name->str());
+        }
     }
+    for (const std::string& define : osgrt::shaderDefineNames())
+        expect(imported.count(define) == 1,
+               define + " is imported by a shader's #pragma import_defines");
     expect(!declared.empty(), "the program declares uniforms");
 
     for (const auto& set : graph.uniforms)
