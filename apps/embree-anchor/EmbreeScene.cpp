@@ -26,6 +26,7 @@ EmbreeScene::EmbreeScene(const CollectedScene& scene)
         return;
     }
     rtcSetDeviceErrorFunction(_device, &EmbreeScene::reportError, this);
+    _nativeRay8 = rtcGetDeviceProperty(_device, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED) != 0;
     // The device (and its thread pool) is made once per application; the clock times what
     // every scene costs: conversion, upload and the build.
     const auto start = std::chrono::steady_clock::now();

@@ -41,6 +41,9 @@ public:
     /// Wall-clock seconds of geometry creation, upload and rtcCommitScene (the BVH build), not
     /// of the device's creation.
     double buildSeconds() const { return _buildSeconds; }
+    /// Whether this Embree build traces rtcIntersect8 packets natively (8-wide SIMD, AVX), by
+    /// RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED; if not, Embree splits them into single rays.
+    bool nativeRay8() const { return _nativeRay8; }
 
 private:
     static void reportError(void* self, RTCError code, const char* message);
@@ -50,6 +53,7 @@ private:
     osg::Vec3d _origin;
     std::size_t _triangles = 0;
     double _buildSeconds = 0.0;
+    bool _nativeRay8 = false;
     std::string _error;
 };
 
