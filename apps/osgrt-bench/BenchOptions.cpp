@@ -87,6 +87,8 @@ BenchParse parseBenchOptions(int argc, char** argv, BenchOptions& options, std::
         else if (args.is("--reduce-above"))
             args.wholeNumber(options.reduceAbove, 0, std::numeric_limits<long>::max(),
                              "a whole number of triangles, 0 or more");
+        else if (args.is("--repeat"))
+            args.wholeNumber(options.repeats, 1u, BenchOptions::maxRepeats);
         else if (args.is("--embree-seconds"))
             args.number(options.embreeSeconds, 0.0, 60.0, "a number of seconds in 0..60");
         else if (args.is("--csv"))
@@ -147,8 +149,11 @@ std::string benchUsage()
             "  --scaling LIST  instead of the scenes: the scaling scene at these triangle counts\n"
             "                  (e.g. 1000,10000,100000,1000000), each generated into\n"
             "                  --scaling-dir DIR (default scaling-scenes) and measured with every\n"
-            "                  acceleration structure, plus Embree single-ray on the GPU's own\n"
-            "                  reflection rays (read back with debug=reflection-origin/direction)\n"
+            "                  acceleration structure, plus Embree single-ray and in packets of\n"
+            "                  8 (4x2 pixels) on the GPU's own reflection rays (read back with\n"
+            "                  debug=reflection-origin/direction)\n"
+            "  --repeat N      with --scaling: measure each size N times (default 3), the GPU's\n"
+            "                  renders and Embree interleaved; median, min and max over them\n"
             "  --reduce-above N  with --scaling: accel=spheres on more than N triangles is\n"
             "                  measured at --reduced-size WxH (default 160x120; 0: never)\n"
             "  --embree-seconds S  trace the rays with Embree for at least S s (default 1)\n"

@@ -15,6 +15,7 @@ struct BenchOptions
     static constexpr int maxImageSize = 4096;
     static constexpr unsigned int maxFrames = 1000;
     static constexpr long maxScalingTriangles = 20000000;
+    static constexpr unsigned int maxRepeats = 100;
 
     int width = 320;
     int height = 240;
@@ -43,6 +44,9 @@ struct BenchOptions
     int reducedHeight = 120;
     /// Minimum seconds Embree traces the rays for (repeating the batch), for a stable rate.
     double embreeSeconds = 1.0;
+    /// --repeat: times each size is measured, the GPU's timed renders and Embree interleaved;
+    /// the rows give median, min and max over them (ScalingRepeats.h).
+    unsigned int repeats = 3;
 };
 
 enum class BenchParse

@@ -30,7 +30,8 @@ target_link_libraries(osgrt_bench PUBLIC osgRaytrace::headless_backend osgRaytra
 # found, else without it (the anchor's columns then 0). SCALING_SOURCES are compiled into
 # osgrt_bench_scaling_<name>.
 set(scaling_sources
-  GpuReflectionRays.cpp ScalingAccelerations.cpp ScalingBench.cpp ScalingReport.cpp)
+  GpuReflectionRays.cpp PixelTilePackets.cpp ScalingAccelerations.cpp ScalingBench.cpp
+  ScalingRepeats.cpp ScalingReport.cpp)
 function(osgrt_add_bench_scaling name)
   add_library(${name} STATIC ${scaling_sources})
   target_include_directories(${name} PUBLIC "${PROJECT_SOURCE_DIR}/apps/embree-anchor")

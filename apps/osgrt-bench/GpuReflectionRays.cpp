@@ -36,6 +36,7 @@ bool readGpuReflectionRays(const reference::FloatImage& origin,
             ray.direction.set(direction.at(x, row, 0), direction.at(x, row, 1),
                               direction.at(x, row, 2));
             rays.rays.push_back(ray);
+            rays.pixels.push_back({x, row});
             anchor::AnchorHit hit;
             if (firstHit.at(x, row, 0) >= 0.0f)
             {

@@ -2,6 +2,7 @@
 #define OSGRT_BENCH_GPUREFLECTIONRAYS_H
 
 #include "AnchorRays.h"
+#include "PixelTilePackets.h"
 
 #include "image/FloatImage.h"
 
@@ -19,6 +20,8 @@ struct GpuReflectionRays
 {
     /// One per pixel pass 2 wrote (alpha < 0 in the debug captures), row by row.
     std::vector<anchor::AnchorRay> rays;
+    /// Each ray's pixel, for grouping neighbours into packets (PixelTilePackets.h).
+    std::vector<RayPixel> pixels;
     /// The GPU's first hit of each of those rays (debug=first-hit).
     std::vector<anchor::AnchorHit> hits;
     /// Every ray the reflection traced for those pixels: minus the sum of alpha (the first ray

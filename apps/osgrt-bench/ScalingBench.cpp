@@ -2,11 +2,14 @@
 
 #include "Accuracy.h"
 #include "GpuReflectionRays.h"
+#include "PixelTilePackets.h"
 #include "ScalingAccelerations.h"
+#include "ScalingRepeats.h"
 #include "TimedRender.h"
 
 #include "ScalingScene.h"
 #if OSGRT_BENCH_HAS_EMBREE
+#include "EmbreePacketTracer.h"
 #include "EmbreeScene.h"
 #include "EmbreeTracer.h"
 #endif
@@ -23,6 +26,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <sstream>
 
 namespace osgrt::bench
 {
@@ -49,6 +53,7 @@ std::vector<double> times(const RenderResult& render, bool reflectionPass)
     return values;
 }
 
+#if OSGRT_BENCH_HAS_EMBREE
 double sceneScale(const CollectedScene& scene)
 {
     osg::BoundingBoxd box;
@@ -61,6 +66,7 @@ double sceneScale(const CollectedScene& scene)
             scale = std::max(scale, 0.5 * (box._max[axis] - box._min[axis]));
     return scale;
 }
+#endif
 
 class ScalingRun
 {
@@ -96,72 +102,56 @@ public:
         const double tieDistance = anchor::anchorTieDistance(sceneScale(collected));
 #endif
 
-        const std::vector<ScalingAcceleration> accels = scalingAccelerations();
-        const std::size_t triangles = collected.triangleCount();
-
-        bool ok = true;
-        for (const ScalingAcceleration& accel : accels)
+        // One entry per structure, measured in --repeat rounds: every structure's timed render,
+        // then Embree on every structure's rays, so that a drift in the machine's load hits
+        // the GPU and Embree of one round alike.
+        std::vector<Measured> measured;
+        for (const ScalingAcceleration& accel : scalingAccelerations())
         {
-            ScalingRow row;
-            row.requestedTriangles = requested;
-            row.triangles = collected.triangleCount();
-            row.accel = accel.name;
-            row.options = timedOptions(accel);
-            row.reducedSize = reduced(accel, triangles);
-            row.width = row.reducedSize ? _options.reducedWidth : _options.width;
-            row.height = row.reducedSize ? _options.reducedHeight : _options.height;
-            row.frames = _options.frames;
-
-            _glErrors->reset();
-            const RenderResult timed =
-                render(file + ".raytrace", row.options, row.width, row.height, row.frames);
-            if (!timed.ok)
-            {
-                ok = fail(timed.error);
-                continue;
-            }
-            row.frameMs = spreadOf(times(timed, false));
-            row.passMs = spreadOf(times(timed, true));
-            row.glErrors = _glErrors->getCount();
-            // This structure's own first reflection rays at its image size, and Embree on
-            // them: the rays are the same whichever structure casts them, the first hits
-            // should be too.
-            GpuReflectionRays gpu;
-            if (!readRays(file + ".raytrace", accel, row.width, row.height, gpu))
-            {
-                ok = false;
-                continue;
-            }
-            row.reflectionRays = gpu.tracedRays;
-            row.gpuRaysPerSecond = row.passMs.median > 0.0
-                                       ? double(row.reflectionRays) / (row.passMs.median * 1e-3)
-                                       : 0.0;
-            row.packedBytesPerTriangle = accel.packedBytesPerTriangle(packed.stats);
-            row.bvhBuildMs = accel.buildMilliseconds(packed.stats);
+            measured.emplace_back();
+            measured.back().accel = accel;
+            measured.back().row = configuredRow(requested, collected.triangleCount(), accel);
+        }
+        bool ok = true;
+        for (Measured& m : measured)
+        {
+            m.row.packedBytesPerTriangle = m.accel.packedBytesPerTriangle(packed.stats);
+            m.row.bvhBuildMs = m.accel.buildMilliseconds(packed.stats);
+            // This structure's own first reflection rays at its image size, once: the rays
+            // are the same whichever structure casts them, the first hits should be too.
+            m.ok = readRays(file + ".raytrace", m.accel, m.row.width, m.row.height, m.gpu);
+            m.row.reflectionRays = m.gpu.tracedRays;
+            m.packets = pixelTilePackets(m.gpu.pixels);
+            ok = ok && m.ok;
+        }
+        for (unsigned repetition = 0; repetition < _options.repeats; ++repetition)
+        {
+            for (Measured& m : measured)
+                if (m.ok) m.ok = timeRender(file, m, ok);
 #if OSGRT_BENCH_HAS_EMBREE
-            const anchor::AnchorTraceResult traced =
-                anchor::traceFirstHits(embree, gpu.rays, 0, _options.embreeSeconds);
-            row.embreeRays = gpu.rays.size();
-            row.embreeThreads = traced.threads;
-            row.embreeRaysPerSecond = traced.raysPerSecond;
+            for (Measured& m : measured)
+                if (m.ok) traceEmbree(embree, tieDistance, m, repetition == 0);
+#endif
+        }
+        for (Measured& m : measured)
+        {
+            if (!m.ok) continue;
+            ScalingRow& row = m.row;
+            const ScalingRepeatSummary summary =
+                summariseRepetitions(m.repetitions, row.reflectionRays);
+            row.repeats = summary.repeats;
+            row.frameMs = summary.frameMs;
+            row.passMs = summary.passMs;
+            row.gpuRaysPerSecond = summary.gpuRaysPerSecond;
+            row.embreeRaysPerSecond = summary.embreeRaysPerSecond;
+            row.embree8RaysPerSecond = summary.embree8RaysPerSecond;
+            row.gpuOverEmbree = summary.gpuOverEmbree;
+            row.gpuOverEmbree8 = summary.gpuOverEmbree8;
+#if OSGRT_BENCH_HAS_EMBREE
             row.embreeBuildMs = embree.buildSeconds() * 1e3;
-            row.firstHitAgreement = firstHitAgreement(traced.hits, gpu.hits, tieDistance);
+            row.embree8Native = embree.nativeRay8();
 #endif
-
-            std::cout << program << ": scaling " << row.triangles << " triangles, " << row.accel
-                      << (row.reducedSize ? " (reduced size)" : "") << " " << row.width << "x"
-                      << row.height << ": frame " << row.frameMs.median << " ms, reflection pass "
-                      << row.passMs.median << " ms, " << row.gpuRaysPerSecond / 1e6
-                      << " M rays/s; ";
-#if OSGRT_BENCH_HAS_EMBREE
-            std::cout << "Embree " << row.embreeRaysPerSecond / 1e6 << " M rays/s on "
-                      << row.embreeThreads << " threads (build " << row.embreeBuildMs
-                      << " ms), first hits agree " << 100.0 * row.firstHitAgreement << " %"
-                      << std::endl;
-#else
-            // A build without Embree (the device bundle's) leaves the anchor columns at 0.
-            std::cout << "no Embree anchor in this build" << std::endl;
-#endif
+            printRow(row);
             rows.push_back(row);
             if (row.glErrors > 0)
                 ok = fail("'" + file + "' " + row.accel + ": " + std::to_string(row.glErrors) +
@@ -171,6 +161,101 @@ public:
     }
 
 private:
+    /// One structure's row while its repetitions are measured.
+    struct Measured
+    {
+        ScalingAcceleration accel;
+        ScalingRow row;
+        bool ok = true;
+        GpuReflectionRays gpu;
+        anchor::RayPackets8 packets;
+        std::vector<ScalingRepetition> repetitions;
+    };
+
+    ScalingRow configuredRow(long requested, std::size_t triangles,
+                             const ScalingAcceleration& accel) const
+    {
+        ScalingRow row;
+        row.requestedTriangles = requested;
+        row.triangles = triangles;
+        row.accel = accel.name;
+        row.options = timedOptions(accel);
+        row.reducedSize = reduced(accel, triangles);
+        row.width = row.reducedSize ? _options.reducedWidth : _options.width;
+        row.height = row.reducedSize ? _options.reducedHeight : _options.height;
+        row.frames = _options.frames;
+        return row;
+    }
+
+    /// One repetition's timed render of m's structure, appended to m.repetitions; false (and
+    /// ok false) when it failed.
+    bool timeRender(const std::string& file, Measured& m, bool& ok)
+    {
+        _glErrors->reset();
+        const RenderResult timed =
+            render(file + ".raytrace", m.row.options, m.row.width, m.row.height, m.row.frames);
+        if (!timed.ok)
+        {
+            ok = fail(timed.error);
+            return false;
+        }
+        m.row.glErrors += _glErrors->getCount();
+        ScalingRepetition repetition;
+        repetition.frameMs = spreadOf(times(timed, false)).median;
+        repetition.passMs = spreadOf(times(timed, true)).median;
+        m.repetitions.push_back(repetition);
+        return true;
+    }
+
+#if OSGRT_BENCH_HAS_EMBREE
+    /// Embree single-ray and in packets on m's rays, into its last repetition; the first
+    /// repetition's hits also give the agreements.
+    void traceEmbree(const anchor::EmbreeScene& embree, double tieDistance, Measured& m,
+                     bool agreements) const
+    {
+        const anchor::AnchorTraceResult single =
+            anchor::traceFirstHits(embree, m.gpu.rays, 0, _options.embreeSeconds);
+        const anchor::AnchorTraceResult packets =
+            anchor::traceFirstHits8(embree, m.gpu.rays, m.packets, 0, _options.embreeSeconds);
+        m.repetitions.back().embreeRaysPerSecond = single.raysPerSecond;
+        m.repetitions.back().embree8RaysPerSecond = packets.raysPerSecond;
+        if (!agreements) return;
+        m.row.embreeRays = m.gpu.rays.size();
+        m.row.embreeThreads = single.threads;
+        m.row.firstHitAgreement = firstHitAgreement(single.hits, m.gpu.hits, tieDistance);
+        m.row.embree8FirstHitAgreement = firstHitAgreement(packets.hits, single.hits, tieDistance);
+    }
+#endif
+
+    static void printRow(const ScalingRow& row)
+    {
+        auto spread = [](const Spread& value, double scale)
+        {
+            std::ostringstream text;
+            text << value.median * scale << " (" << value.min * scale << "-" << value.max * scale
+                 << ")";
+            return text.str();
+        };
+        std::cout << program << ": scaling " << row.triangles << " triangles, " << row.accel
+                  << (row.reducedSize ? " (reduced size)" : "") << " " << row.width << "x"
+                  << row.height << ", median (min-max) of " << row.repeats << " repetitions: frame "
+                  << row.frameMs.median << " ms, reflection pass " << spread(row.passMs, 1.0)
+                  << " ms, " << spread(row.gpuRaysPerSecond, 1e-6) << " M rays/s; ";
+#if OSGRT_BENCH_HAS_EMBREE
+        std::cout << "Embree rtcIntersect1 " << spread(row.embreeRaysPerSecond, 1e-6)
+                  << " M rays/s, rtcIntersect8 (" << (row.embree8Native ? "native" : "emulated")
+                  << ") " << spread(row.embree8RaysPerSecond, 1e-6) << " M rays/s on "
+                  << row.embreeThreads << " threads (build " << row.embreeBuildMs
+                  << " ms); GPU/Embree1 " << spread(row.gpuOverEmbree, 1.0) << ", GPU/Embree8 "
+                  << spread(row.gpuOverEmbree8, 1.0) << "; first hits agree "
+                  << 100.0 * row.firstHitAgreement << " %, packets as single rays "
+                  << 100.0 * row.embree8FirstHitAgreement << " %" << std::endl;
+#else
+        // A build without Embree (the device bundle's) leaves the anchor columns at 0.
+        std::cout << "no Embree anchor in this build" << std::endl;
+#endif
+    }
+
     bool reduced(const ScalingAcceleration& accel, std::size_t triangles) const
     {
         return accel.name == "spheres" && _options.reduceAbove > 0 &&

@@ -3,6 +3,7 @@
 
 #include "BenchOptions.h"
 #include "BenchReport.h"
+#include "Spread.h"
 
 #include <cstdint>
 #include <string>
@@ -13,7 +14,8 @@ namespace osgrt::bench
 
 /// One size of the scaling scene (scenes/generator/ScalingScene.h) with one acceleration
 /// structure. The Embree columns are for this row's GPU rays, read back from this structure's
-/// debug outputs at this row's image size.
+/// debug outputs at this row's image size. Every Spread is over the --repeat repetitions
+/// (ScalingRepeats.h): the median of the repetitions' values, and their min and max.
 struct ScalingRow
 {
     long requestedTriangles = 0;
@@ -24,31 +26,36 @@ struct ScalingRow
     int height = 0;
     unsigned int frames = 0;
     bool reducedSize = false; ///< measured at --reduced-size instead of --size
+    unsigned repeats = 0;
 
-    Spread frameMs;
-    Spread passMs;
+    Spread frameMs;                   ///< of each repetition's median frame
+    Spread passMs;                    ///< of each repetition's median reflection pass
     std::uint64_t reflectionRays = 0; ///< rays the GPU traced at this width x height
-    double gpuRaysPerSecond = 0.0;    ///< reflectionRays over the median reflection-pass time
+    Spread gpuRaysPerSecond;          ///< reflectionRays over each repetition's pass time
 
     double packedBytesPerTriangle = 0.0; ///< everything this structure uploads, per triangle
     double bvhBuildMs = -1.0;            ///< the plugin's BVH build; -1 when it builds none
 
     std::size_t embreeRays = 0; ///< GPU rays read back and traced by Embree
     unsigned int embreeThreads = 0;
-    double embreeRaysPerSecond = 0.0;
+    Spread embreeRaysPerSecond; ///< rtcIntersect1
     double embreeBuildMs = 0.0;
     /// Fraction of those rays whose GPU first hit (debug=first-hit with this structure) is
     /// Embree's.
     double firstHitAgreement = 0.0;
-    unsigned int glErrors = 0;
+    Spread gpuOverEmbree; ///< formed in each repetition; 0 without Embree
 
-    double gpuOverEmbree() const
-    {
-        return embreeRaysPerSecond > 0.0 ? gpuRaysPerSecond / embreeRaysPerSecond : 0.0;
-    }
+    /// The same rays in packets of 4x2 pixels (rtcIntersect8, coherent), and whether this
+    /// Embree build runs those natively.
+    Spread embree8RaysPerSecond;
+    Spread gpuOverEmbree8;
+    bool embree8Native = false;
+    /// Fraction of the rays whose packet first hit is the single-ray one (anchor::sameFirstHit).
+    double embree8FirstHitAgreement = 0.0;
+    unsigned int glErrors = 0;
 };
 
-/// The three numbers the scaling measurement is for, from one run's rows; 0 where the run
+/// The ratios the scaling measurement is for, from one run's rows; 0 where the run
 /// lacks what a ratio needs. `notes` says how each was formed.
 struct ScalingRatios
 {
@@ -59,8 +66,11 @@ struct ScalingRatios
     /// bvh reflection-pass time at the largest size over the size nearest 10k triangles.
     double bvhLargestOverTenThousand = 0.0;
     std::size_t tenThousandTriangles = 0;
-    /// GPU reflection rays/s (bvh, else the first structure) over Embree's, largest size.
+    /// GPU reflection rays/s (bvh, else the first structure) over Embree's, largest size: the
+    /// row's median over the repetitions of the ratio formed in each.
     double gpuOverEmbree = 0.0;
+    /// The same over Embree's packets (rtcIntersect8).
+    double gpuOverEmbree8 = 0.0;
     std::vector<std::string> notes;
 };
 

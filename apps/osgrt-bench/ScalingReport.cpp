@@ -33,16 +33,33 @@ const std::vector<ScalingColumn>& scalingColumns()
         {"reflection_pass_ms_min", [](R r) { return number(r.passMs.min); }},
         {"reflection_pass_ms_max", [](R r) { return number(r.passMs.max); }},
         {"reflection_rays", [](R r) { return number(double(r.reflectionRays)); }},
-        {"gpu_rays_per_s", [](R r) { return number(r.gpuRaysPerSecond); }},
+        {"gpu_rays_per_s", [](R r) { return number(r.gpuRaysPerSecond.median); }},
         {"embree_rays", [](R r) { return number(double(r.embreeRays)); }},
         {"embree_threads", [](R r) { return number(r.embreeThreads); }},
-        {"embree_rays_per_s", [](R r) { return number(r.embreeRaysPerSecond); }},
-        {"gpu_over_embree", [](R r) { return number(r.gpuOverEmbree()); }},
+        {"embree_rays_per_s", [](R r) { return number(r.embreeRaysPerSecond.median); }},
+        {"gpu_over_embree", [](R r) { return number(r.gpuOverEmbree.median); }},
         {"packed_bytes_per_triangle", [](R r) { return number(r.packedBytesPerTriangle); }},
         {"bvh_build_ms", [](R r) { return number(r.bvhBuildMs); }},
         {"embree_build_ms", [](R r) { return number(r.embreeBuildMs); }},
         {"first_hit_agreement", [](R r) { return number(r.firstHitAgreement); }},
         {"gl_errors", [](R r) { return number(r.glErrors); }},
+        // Appended with --repeat: the columns above that are rates or times hold the median
+        // over the repetitions, these their spread, then the packet anchor.
+        {"repeats", [](R r) { return number(r.repeats); }},
+        {"gpu_rays_per_s_min", [](R r) { return number(r.gpuRaysPerSecond.min); }},
+        {"gpu_rays_per_s_max", [](R r) { return number(r.gpuRaysPerSecond.max); }},
+        {"embree_rays_per_s_min", [](R r) { return number(r.embreeRaysPerSecond.min); }},
+        {"embree_rays_per_s_max", [](R r) { return number(r.embreeRaysPerSecond.max); }},
+        {"gpu_over_embree_min", [](R r) { return number(r.gpuOverEmbree.min); }},
+        {"gpu_over_embree_max", [](R r) { return number(r.gpuOverEmbree.max); }},
+        {"embree8_rays_per_s", [](R r) { return number(r.embree8RaysPerSecond.median); }},
+        {"embree8_rays_per_s_min", [](R r) { return number(r.embree8RaysPerSecond.min); }},
+        {"embree8_rays_per_s_max", [](R r) { return number(r.embree8RaysPerSecond.max); }},
+        {"gpu_over_embree8", [](R r) { return number(r.gpuOverEmbree8.median); }},
+        {"gpu_over_embree8_min", [](R r) { return number(r.gpuOverEmbree8.min); }},
+        {"gpu_over_embree8_max", [](R r) { return number(r.gpuOverEmbree8.max); }},
+        {"embree8_native", [](R r) { return number(r.embree8Native ? 1 : 0); }},
+        {"embree8_first_hit_agreement", [](R r) { return number(r.embree8FirstHitAgreement); }},
     };
     return columns;
 }
@@ -84,7 +101,7 @@ ScalingRatios computeScalingRatios(const std::vector<ScalingRow>& rows)
     const std::size_t largest = ratios.largestTriangles;
     const ScalingRow* bvh = findRow(rows, largest, "bvh");
     const ScalingRow* spheres = findRow(rows, largest, "spheres");
-    if (bvh && spheres && bvh->passMs.median > 0.0 && spheres->gpuRaysPerSecond > 0.0)
+    if (bvh && spheres && bvh->passMs.median > 0.0 && spheres->gpuRaysPerSecond.median > 0.0)
     {
         if (bvh->width == spheres->width && bvh->height == spheres->height)
         {
@@ -94,7 +111,8 @@ ScalingRatios computeScalingRatios(const std::vector<ScalingRow>& rows)
         }
         else
         {
-            ratios.bvhSpeedUpOverSpheres = bvh->gpuRaysPerSecond / spheres->gpuRaysPerSecond;
+            ratios.bvhSpeedUpOverSpheres =
+                bvh->gpuRaysPerSecond.median / spheres->gpuRaysPerSecond.median;
             ratios.notes.push_back("bvh over spheres at " + std::to_string(largest) +
                                    " triangles: reflection rays per second, spheres measured at " +
                                    std::to_string(spheres->width) + "x" +
@@ -110,15 +128,29 @@ ScalingRatios computeScalingRatios(const std::vector<ScalingRow>& rows)
         ratios.notes.push_back("bvh reflection-pass time at " + std::to_string(largest) + " over " +
                                std::to_string(ratios.tenThousandTriangles) + " triangles");
     }
-    const ScalingRow* gpu = bvh ? bvh : findRow(rows, largest, rows.front().accel);
-    if (gpu && gpu->embreeRaysPerSecond > 0.0)
+    // The GPU path's structure: bvh, else the first one measured.
+    const std::string gpuAccel = bvh ? std::string("bvh") : rows.front().accel;
+    const ScalingRow* gpu = findRow(rows, largest, gpuAccel);
+    if (gpu)
     {
-        ratios.gpuOverEmbree = gpu->gpuOverEmbree();
-        ratios.notes.push_back("GPU path (" + gpu->accel + ") reflection rays/s over Embree " +
-                               "rtcIntersect1 rays/s on " + std::to_string(gpu->embreeThreads) +
-                               " threads, " + std::to_string(largest) +
-                               " triangles: " + format(gpu->gpuRaysPerSecond / 1e6) + " M / " +
-                               format(gpu->embreeRaysPerSecond / 1e6) + " M");
+        ratios.gpuOverEmbree = gpu->gpuOverEmbree.median;
+        ratios.gpuOverEmbree8 = gpu->gpuOverEmbree8.median;
+    }
+    // Both ratios at every size, with their spread over the repetitions.
+    for (const ScalingRow& row : rows)
+    {
+        if (row.accel != gpuAccel || !(row.embreeRaysPerSecond.median > 0.0)) continue;
+        ratios.notes.push_back(
+            "GPU path (" + row.accel + ") over Embree on " + std::to_string(row.embreeThreads) +
+            " threads, " + std::to_string(row.triangles) + " triangles, median (min-max) of " +
+            std::to_string(row.repeats) + " repetitions: rtcIntersect1 " +
+            format(row.gpuOverEmbree.median) + " (" + format(row.gpuOverEmbree.min) + "-" +
+            format(row.gpuOverEmbree.max) + "), rtcIntersect8 " +
+            (row.embree8Native ? "native " : "emulated ") + format(row.gpuOverEmbree8.median) +
+            " (" + format(row.gpuOverEmbree8.min) + "-" + format(row.gpuOverEmbree8.max) + "); " +
+            format(row.gpuRaysPerSecond.median / 1e6) + " M / " +
+            format(row.embreeRaysPerSecond.median / 1e6) + " M / " +
+            format(row.embree8RaysPerSecond.median / 1e6) + " M rays/s");
     }
     return ratios;
 }
@@ -142,7 +174,8 @@ void writeScalingJson(std::ostream& out, const BenchEnvironment& environment,
         << ",\n    \"ten_thousand_triangles\": " << ratios.tenThousandTriangles
         << ",\n    \"bvh_speed_up_over_spheres\": " << ratio(ratios.bvhSpeedUpOverSpheres)
         << ",\n    \"bvh_largest_over_ten_thousand\": " << ratio(ratios.bvhLargestOverTenThousand)
-        << ",\n    \"gpu_over_embree\": " << ratio(ratios.gpuOverEmbree) << ",\n    \"notes\": [";
+        << ",\n    \"gpu_over_embree\": " << ratio(ratios.gpuOverEmbree)
+        << ",\n    \"gpu_over_embree8\": " << ratio(ratios.gpuOverEmbree8) << ",\n    \"notes\": [";
     for (std::size_t i = 0; i < ratios.notes.size(); ++i)
         out << (i ? ", " : "") << jsonString(ratios.notes[i]);
     out << "]\n  }\n}\n";

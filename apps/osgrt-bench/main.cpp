@@ -284,8 +284,8 @@ int runScalingMode(const BenchOptions& options)
     std::cout << program << ": scaling ratios: bvh speed-up over spheres "
               << ratios.bvhSpeedUpOverSpheres << ", bvh " << ratios.largestTriangles << " / "
               << ratios.tenThousandTriangles << " triangles " << ratios.bvhLargestOverTenThousand
-              << ", GPU / Embree rays/s " << ratios.gpuOverEmbree << " (0: not measured)"
-              << std::endl;
+              << ", GPU / Embree rays/s " << ratios.gpuOverEmbree << ", GPU / Embree packets "
+              << ratios.gpuOverEmbree8 << " (0: not measured)" << std::endl;
     for (const std::string& note : ratios.notes)
         std::cout << program << ":   " << note << std::endl;
     bool written = true;

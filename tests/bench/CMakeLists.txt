@@ -1,4 +1,17 @@
 # osgrt-bench and the README numbers it produces (label "bench").
+
+# The scaling mode's reduction of its repetitions, compiled from the bench's sources alone (no GL,
+# no Embree), so that it runs in every build.
+add_executable(scaling_repetitions_reduce_to_median_min_max
+  scaling_repetitions_reduce_to_median_min_max.cpp
+  "${PROJECT_SOURCE_DIR}/apps/osgrt-bench/ScalingRepeats.cpp"
+  "${PROJECT_SOURCE_DIR}/apps/osgrt-bench/Spread.cpp")
+target_include_directories(scaling_repetitions_reduce_to_median_min_max PRIVATE
+  "${PROJECT_SOURCE_DIR}/apps/osgrt-bench" "${PROJECT_SOURCE_DIR}/tests/collect")
+target_link_libraries(scaling_repetitions_reduce_to_median_min_max PRIVATE osgRaytrace::osg)
+osgrt_add_test(NAME bench.scaling_repetitions_reduce_to_median_min_max
+  COMMAND scaling_repetitions_reduce_to_median_min_max LABELS bench)
+
 osgrt_add_test(NAME bench_readme_table_matches_csv
   COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/readme_table_matches_csv.sh" "${PROJECT_SOURCE_DIR}"
   LABELS bench)

@@ -1,5 +1,25 @@
-# The Embree CPU anchor (apps/embree-anchor) against the reference tracer, label "embree".
-if(NOT TARGET osgrt_embree_anchor OR NOT TARGET osgrt_reference_tracer)
+# The Embree CPU anchor (apps/embree-anchor): against the reference tracer, its packets against
+# its single rays, and osgrt-bench's scaling mode; label "embree".
+if(NOT TARGET osgrt_embree_anchor)
+  foreach(name embree.first_hits_match_reference embree.packets_match_single_rays)
+    osgrt_add_test(NAME ${name}
+      COMMAND sh -c "echo 'skipped: needs Embree 3 (Debian: libembree-dev)'; exit 77"
+      LABELS embree)
+  endforeach()
+  return()
+endif()
+
+# rtcIntersect8 against rtcIntersect1 on the same rays, grouped as osgrt-bench groups them.
+add_executable(embree_packets_match_single_rays embree_packets_match_single_rays.cpp
+  "${PROJECT_SOURCE_DIR}/apps/osgrt-bench/PixelTilePackets.cpp")
+target_include_directories(embree_packets_match_single_rays PRIVATE
+  "${PROJECT_SOURCE_DIR}/tests/collect" "${PROJECT_SOURCE_DIR}/apps/osgrt-bench")
+target_link_libraries(embree_packets_match_single_rays PRIVATE
+  osgRaytrace::embree_anchor osgrt_scene_building)
+osgrt_add_test(NAME embree.packets_match_single_rays
+  COMMAND embree_packets_match_single_rays LABELS embree TIMEOUT 300)
+
+if(NOT TARGET osgrt_reference_tracer)
   osgrt_add_test(NAME embree.first_hits_match_reference
     COMMAND sh -c "echo 'skipped: needs Embree 3 and the reference tracer (OpenEXR)'; exit 77"
     LABELS embree)
