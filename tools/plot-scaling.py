@@ -3,9 +3,11 @@
 
 Left: the reflection pass's time against the scene's triangle count, log-log, one line per
 acceleration structure. Right: reflection rays per second of the GPU path per accel and of the
-Embree single-ray CPU anchor on the same rays. The title names the machine and the GL renderer
-the numbers come from; points measured at a smaller image, or whose first hits show the driver
-cut the work short, are marked as such.
+Embree CPU anchor on the same rays, single-ray (rtcIntersect1) and in packets of 8
+(rtcIntersect8, where the JSON has them). With --repeat's columns each point is the median of
+the repetitions and its error bar their min-max. The title names the machine and the GL
+renderer the numbers come from; points measured at a smaller image, or whose first hits show
+the driver cut the work short, are marked as such.
 
 usage: tools/plot-scaling.py bench-scaling.json bench-scaling.png
 """
@@ -18,6 +20,19 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 MARKERS = {"spheres": "o", "bvh": "s"}
+
+
+def spread(rows, column):
+    """The error bars of `column` (distances below and above the median) from its _min and
+    _max over the repetitions, or None for a JSON from before --repeat."""
+    if not all(r.get("repeats") and r.get(column + "_min") is not None for r in rows):
+        return None
+    return ([r[column] - r[column + "_min"] for r in rows],
+            [r[column + "_max"] - r[column] for r in rows])
+
+
+def draw(axes, x, rows, column, **style):
+    axes.errorbar(x, [r[column] for r in rows], yerr=spread(rows, column), capsize=3, **style)
 
 
 def main(argv):
@@ -36,8 +51,8 @@ def main(argv):
         mine = sorted((r for r in rows if r["accel"] == accel), key=lambda r: r["triangles"])
         x = [r["triangles"] for r in mine]
         marker = MARKERS.get(accel, "^")
-        left.plot(x, [r["reflection_pass_ms"] for r in mine], marker=marker, label=accel)
-        right.plot(x, [r["gpu_rays_per_s"] for r in mine], marker=marker, label="GPU " + accel)
+        draw(left, x, mine, "reflection_pass_ms", marker=marker, label=accel)
+        draw(right, x, mine, "gpu_rays_per_s", marker=marker, label="GPU " + accel)
         for r in mine:
             notes = []
             if r.get("lower_bound"):
@@ -52,14 +67,19 @@ def main(argv):
                 left.annotate("\n".join(notes), (r["triangles"], r["reflection_pass_ms"]),
                               textcoords="offset points", xytext=(-6, 6), ha="right",
                               fontsize=7)
-    # Embree's rate per size: the mean over the rows at the main image size.
+    # Embree's rates per size: those beside the first structure's row at the main image size
+    # (every structure's rows trace the same rays).
     main = [r for r in rows if (r["width"], r["height"]) == (data["width"], data["height"])]
-    sizes = sorted({r["triangles"] for r in main})
-    embree = [sum(r["embree_rays_per_s"] for r in main if r["triangles"] == n) /
-              len([r for r in main if r["triangles"] == n]) for n in sizes]
-    right.plot(sizes, embree,
-               marker="D", color="black",
-               label="Embree rtcIntersect1, %d threads" % main[0]["embree_threads"])
+    first = main[0]["accel"]
+    anchor = sorted((r for r in main if r["accel"] == first), key=lambda r: r["triangles"])
+    sizes = [r["triangles"] for r in anchor]
+    draw(right, sizes, anchor, "embree_rays_per_s", marker="D", color="black",
+         label="Embree rtcIntersect1, %d threads" % anchor[0]["embree_threads"])
+    if all(r.get("embree8_rays_per_s") for r in anchor):
+        draw(right, sizes, anchor, "embree8_rays_per_s", marker="D", color="grey",
+             linestyle="--", label="Embree rtcIntersect8 (%s), %d threads" %
+             ("native" if anchor[0]["embree8_native"] else "emulated",
+              anchor[0]["embree_threads"]))
 
     for axes in (left, right):
         axes.set_xscale("log")

@@ -2,14 +2,15 @@
 # Runs osgrt-bench's scaling measurement (apps/osgrt-bench/README.md, "Scaling mode") and
 # writes docs/bench-scaling.csv, .json and .png. The scene sizes are generated into the build
 # folder. Environment: SIZES (default 1000,10000,100000,1000000), IMAGE (320x240), FRAMES (3),
-# REDUCE_ABOVE / REDUCED_SIZE (accel=spheres above that many triangles at that image size;
-# default 200000 at 80x60), OSGRT_BUILD_DIR (build).
+# REPEAT (3: repetitions per size, GPU and Embree interleaved; the rows give their median, min
+# and max), REDUCE_ABOVE / REDUCED_SIZE (accel=spheres above that many triangles at that image
+# size; default 200000 at 80x60), OSGRT_BUILD_DIR (build).
 set -eu
 repo=$(cd "$(dirname "$0")/.." && pwd)
 build=${OSGRT_BUILD_DIR:-$repo/build}
 . "$build/osgrt-env.sh"
 "$build/bin/osgrt-bench" --scaling "${SIZES:-1000,10000,100000,1000000}" \
-  --size "${IMAGE:-320x240}" --frames "${FRAMES:-3}" \
+  --size "${IMAGE:-320x240}" --frames "${FRAMES:-3}" --repeat "${REPEAT:-3}" \
   --reduce-above "${REDUCE_ABOVE:-200000}" --reduced-size "${REDUCED_SIZE:-80x60}" \
   --scaling-dir "$build/scaling-scenes" \
   --csv "$repo/docs/bench-scaling.csv" --json "$repo/docs/bench-scaling.json"

@@ -1,12 +1,15 @@
 #!/usr/bin/env python3
-"""Writes the README's scaling table and the three ratios the BVH is judged by from
-osgrt-bench --scaling's CSV, between the marker comments, so that those numbers come from the
-committed measurement and nowhere else.
+"""Writes the README's scaling table and the ratios the BVH is judged by from osgrt-bench
+--scaling's CSV, between the marker comments, so that those numbers come from the committed
+measurement and nowhere else. A CSV with --repeat's columns shows each median with its min-max
+over the repetitions and the Embree packet anchor (rtcIntersect8); an older one shows its single
+values and '-' for the packets.
 
 usage: scaling-readme-summary.py [--check] README.md SCALING.csv
   --check  write nothing; exit 1 when the README's block is not what the CSV gives
 """
 
+import math
 import os
 import sys
 
@@ -25,55 +28,103 @@ def row_for(rows, triangles, accel):
     raise ValueError("no %s row for %d triangles" % (accel, triangles))
 
 
+def repeated(row):
+    """Whether the row has --repeat's columns: a CSV from before them has one measurement per
+    row and its _min/_max columns (where any) are of the frames, so it shows no spread."""
+    return not math.isnan(row.get("repeats", math.nan))
+
+
+def value(row, column, scale=1.0, digits=1, unit=""):
+    """The column's median, with its min-max over the repetitions where the row has them; '-'
+    where the CSV has no such column."""
+    if column not in row or math.isnan(row[column]):
+        return "-"
+    text = "%.*f%s" % (digits, row[column] * scale, unit)
+    if repeated(row) and column + "_min" in row and column + "_max" in row:
+        text += " (%.*f–%.*f)" % (digits, row[column + "_min"] * scale,
+                                  digits, row[column + "_max"] * scale)
+    return text
+
+
 def summary(rows):
     sizes = sorted({row["triangles"] for row in rows})
     if len(sizes) < 2:
         raise ValueError("the scaling CSV needs at least two sizes")
+    # Every structure the run measured, in the bench's order.
+    accels = list(dict.fromkeys(row["accel"] for row in rows))
+    spread = any(repeated(row) for row in rows)
     lines = ["| triangles | accel | image | reflection pass | reflection rays/s | Embree rays/s "
-             "| GPU / Embree | bytes per triangle | BVH build (plugin / Embree) "
-             "| first hits as Embree's |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "| Embree8 rays/s | GPU / Embree | GPU / Embree8 | bytes per triangle "
+             "| BVH build (plugin / Embree) | first hits as Embree's |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for size in sizes:
-        for accel in ("bvh", "spheres"):
+        for accel in accels:
             row = row_for(rows, size, accel)
             build = ("%.1f / %.1f ms" % (row["bvh_build_ms"], row["embree_build_ms"])
                      if row["bvh_build_ms"] >= 0 else "- / %.1f ms" % row["embree_build_ms"])
-            lines.append("| %d | %s | %dx%d | %.1f ms | %.1f k | %.1f k | %.3f | %.0f | %s "
+            lines.append("| %d | %s | %dx%d | %s | %s | %s | %s | %s | %s | %.0f | %s "
                          "| %.3f%% |" % (
                              size, accel, row["width"], row["height"],
-                             row["reflection_pass_ms"], row["gpu_rays_per_s"] / 1e3,
-                             row["embree_rays_per_s"] / 1e3, row["gpu_over_embree"],
+                             value(row, "reflection_pass_ms", unit=" ms"),
+                             value(row, "gpu_rays_per_s", 1e-3, unit=" k"),
+                             value(row, "embree_rays_per_s", 1e-3, unit=" k"),
+                             value(row, "embree8_rays_per_s", 1e-3, unit=" k"),
+                             value(row, "gpu_over_embree", digits=3),
+                             value(row, "gpu_over_embree8", digits=3),
                              row["packed_bytes_per_triangle"], build,
                              100 * row["first_hit_agreement"]))
     largest = sizes[-1]
     second = [s for s in sizes if s >= 10000]
     reference = second[0] if second and second[0] != largest else sizes[0]
     bvh = row_for(rows, largest, "bvh")
-    spheres = row_for(rows, largest, "spheres")
-    speedup = bvh["gpu_rays_per_s"] / spheres["gpu_rays_per_s"]
-    bound = ""
-    if spheres["reduced_size"] or spheres["first_hit_agreement"] < 1.0:
-        bound = (" (a lower bound: spheres measured at %dx%d, and %.1f%% of its first hits "
-                 "right)" % (spheres["width"], spheres["height"],
-                             100 * spheres["first_hit_agreement"]))
     small = row_for(rows, reference, "bvh")
-    # Embree traces the same rays beside each accel row, so its two rates at one size show how
-    # much the shared machine's load moved a measurement.
-    spread, spread_size = max(
-        (max(a, b) / min(a, b), size)
-        for size in sizes
-        for a, b in [(row_for(rows, size, "bvh")["embree_rays_per_s"],
-                      row_for(rows, size, "spheres")["embree_rays_per_s"])])
-    lines += ["",
-              "- bvh over spheres on %d triangles, reflection rays per second: **%.0fx**%s"
-              % (largest, speedup, bound),
-              "- bvh reflection pass, %d over %d triangles: **%.2fx** (%.1f ms against %.1f ms)"
+    lines.append("")
+    if spread:
+        lines.append("Each value is the median of %d repetitions (GPU renders and Embree "
+                     "interleaved), in brackets their min–max." % int(bvh["repeats"]))
+        lines.append("")
+    if "spheres" in accels:
+        spheres = row_for(rows, largest, "spheres")
+        speedup = bvh["gpu_rays_per_s"] / spheres["gpu_rays_per_s"]
+        bound = ""
+        if spheres["reduced_size"] or spheres["first_hit_agreement"] < 1.0:
+            bound = (" (a lower bound: spheres measured at %dx%d, and %.1f%% of its first hits "
+                     "right)" % (spheres["width"], spheres["height"],
+                                 100 * spheres["first_hit_agreement"]))
+        lines.append("- bvh over spheres on %d triangles, reflection rays per second: **%.0fx**%s"
+                     % (largest, speedup, bound))
+    lines += ["- bvh reflection pass, %d over %d triangles: **%.2fx** (%.1f ms against %.1f ms)"
               % (largest, reference, bvh["reflection_pass_ms"] / small["reflection_pass_ms"],
                  bvh["reflection_pass_ms"], small["reflection_pass_ms"]),
-              "- GPU path (bvh) over Embree single-ray on %d threads, %d triangles: **%.2fx**"
-              % (bvh["embree_threads"], largest, bvh["gpu_over_embree"]),
-              "- Embree's rays per second at one size, between its bvh and its spheres row: up "
-              "to **%.2fx** apart (%d triangles), the noise of this run" % (spread, spread_size)]
+              "- GPU path (bvh) over Embree single-ray on %d threads, %d triangles: **%.2fx**%s"
+              % (bvh["embree_threads"], largest, bvh["gpu_over_embree"],
+                 " (%.2f–%.2f)" % (bvh["gpu_over_embree_min"], bvh["gpu_over_embree_max"])
+                 if repeated(bvh) else "")]
+    if not math.isnan(bvh.get("gpu_over_embree8", math.nan)):
+        lines.append("- GPU path (bvh) over Embree packets of 8 (rtcIntersect8, %s), %d "
+                     "triangles: **%.2fx** (%.2f–%.2f)"
+                     % ("native" if bvh["embree8_native"] else "emulated", largest,
+                        bvh["gpu_over_embree8"], bvh["gpu_over_embree8_min"],
+                        bvh["gpu_over_embree8_max"]))
+    # Embree traces the same rays beside each accel row, so its rates at one size show how much
+    # the shared machine's load moved a measurement: across the rows at the main image size,
+    # and, with repetitions, across those.
+    width, height = bvh["width"], bvh["height"]
+    noise = []
+    for size in sizes:
+        same = [row for row in rows if row["triangles"] == size
+                and (row["width"], row["height"]) == (width, height)]
+        rates = [r for row in same for r in
+                 ([row["embree_rays_per_s_min"], row["embree_rays_per_s_max"]]
+                  if repeated(row) else [row["embree_rays_per_s"]])]
+        if len(rates) > 1 and min(rates) > 0:
+            noise.append((max(rates) / min(rates), size))
+    if noise:
+        worst, worst_size = max(noise)
+        lines.append("- Embree's rays per second at one size, between its %s: up to "
+                     "**%.2fx** apart (%d triangles), the noise of this run"
+                     % ("rows and repetitions" if spread else "bvh and its spheres row",
+                        worst, worst_size))
     return "\n".join(lines)
 
 
