@@ -10,7 +10,9 @@
 #                               the CPU reference it is compared with costs per pixel)
 #   bench-scaling.csv/.json/.log  osgrt-bench --scaling (OSGRT_GPU_SCALING, default
 #                               1000,10000,100000,1000000), without the Embree anchor; above
-#                               200000 triangles accel=spheres at OSGRT_GPU_REDUCED_SIZE (160x90)
+#                               200000 triangles accel=spheres at OSGRT_GPU_REDUCED_SIZE (160x90);
+#                               OSGRT_GPU_REPEAT repetitions per size (default 1, to stay in the
+#                               budget: a GPU of its own drifts less than a shared CPU)
 #   machine.txt, times.txt      where and how long; status.txt: ok, or the first failure
 # Each step gets what is left of OSGRT_GPU_BUDGET_S (default 280 s, so a GPU run ends within 5
 # minutes) through timeout(1); a step cut short is named in status.txt, the others' results stay.
@@ -26,6 +28,7 @@ bench_size=${OSGRT_GPU_BENCH_SIZE:-640x360}
 scaling=${OSGRT_GPU_SCALING:-1000,10000,100000,1000000}
 reduced_size=${OSGRT_GPU_REDUCED_SIZE:-160x90}
 frames=${OSGRT_GPU_FRAMES:-5}
+repeat=${OSGRT_GPU_REPEAT:-1}
 budget=${OSGRT_GPU_BUDGET_S:-280}
 methods=${OSGRT_GPU_METHODS:-}
 limit_bytes=16777216
@@ -110,7 +113,8 @@ step bench-methods "$here/bin/osgrt-bench" --backend egl --size "$bench_size" --
     --scenes "$scenes" --views "$here/bench/scene-views.txt" ${methods:+--methods "$methods"} \
     --csv "$results/bench-methods.csv" --json "$results/bench-methods.json"
 step bench-scaling "$here/bin/osgrt-bench" --backend egl --scaling "$scaling" \
-    --size "$bench_size" --frames "$frames" --reduce-above 200000 --reduced-size "$reduced_size" \
+    --size "$bench_size" --frames "$frames" --repeat "$repeat" --reduce-above 200000 \
+    --reduced-size "$reduced_size" \
     --scaling-dir "$scratch/scaling-scenes" \
     --csv "$results/bench-scaling.csv" --json "$results/bench-scaling.json"
 
