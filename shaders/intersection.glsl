@@ -1,7 +1,4 @@
 // intersection.glsl: the ray/triangle tests and the bounding-sphere cull.
-// disable=shear-by-dots (plugin/options/OptionValues.def) compiles the watertight test's
-// component indexing back in, for measuring.
-#pragma import_defines(OSGRT_DISABLE_SHEAR_BY_DOTS)
 //
 // Five tests, chosen by the tracer (scene_trace.glsl, intersectTriangle) from a uniform:
 //   intersectBarycentric     plane, then Ericson's barycentric inside test (the 2013 design)
@@ -144,72 +141,6 @@ vec3 osgrt_shearVertex(vec3 vertex, vec3 origin, int kx, int ky, int kz, vec3 sh
                 shear.z * relative[kz]);
 }
 
-/// The per-ray part of intersectWatertight: the axes kx, ky, kz as unit vectors, so that a
-/// vertex's component relative[kx] is dot(axisX, relative), exactly (the other products are 0):
-/// selecting a component by a per-lane index costs a gather or selects on a SIMD target, a dot
-/// product does not. It depends on the ray alone, so a compiler can hoist it out of a leaf's
-/// triangle loop.
-struct WatertightRay
-{
-    vec3 origin;
-    vec3 axisX, axisY, axisZ;
-    vec3 shear;
-};
-
-WatertightRay prepareWatertightRay(vec3 origin, vec3 direction)
-{
-    vec3 magnitude = abs(direction);
-    int kz = magnitude.x > magnitude.y ? (magnitude.x > magnitude.z ? 0 : 2)
-                                       : (magnitude.y > magnitude.z ? 1 : 2);
-    int kx = kz == 2 ? 0 : kz + 1;
-    int ky = kx == 2 ? 0 : kx + 1;
-    if (direction[kz] < 0.0)
-    {
-        int swap = kx;
-        kx = ky;
-        ky = swap;
-    }
-    WatertightRay ray;
-    ray.origin = origin;
-    ray.axisX = vec3(kx == 0, kx == 1, kx == 2);
-    ray.axisY = vec3(ky == 0, ky == 1, ky == 2);
-    ray.axisZ = vec3(kz == 0, kz == 1, kz == 2);
-    float dz = dot(ray.axisZ, direction);
-    ray.shear = vec3(dot(ray.axisX, direction), dot(ray.axisY, direction), 1.0) / dz;
-    return ray;
-}
-
-vec3 osgrt_shearVertexPrepared(vec3 vertex, WatertightRay ray)
-{
-    vec3 relative = vertex - ray.origin;
-    float z = dot(ray.axisZ, relative);
-    return vec3(dot(ray.axisX, relative) - ray.shear.x * z,
-                dot(ray.axisY, relative) - ray.shear.y * z, ray.shear.z * z);
-}
-
-/// intersectWatertight after its per-ray part (prepareWatertightRay): the same sheared vertices,
-/// edge functions and decision as the component-indexing form below.
-bool intersectWatertightPrepared(WatertightRay ray, vec3 a, vec3 b, vec3 c, float tMax,
-                                 out float t, out vec2 st)
-{
-    t = 0.0;
-    st = vec2(0.0);
-    vec3 sheared0 = osgrt_shearVertexPrepared(a, ray);
-    vec3 sheared1 = osgrt_shearVertexPrepared(b, ray);
-    vec3 sheared2 = osgrt_shearVertexPrepared(c, ray);
-    float u = osgrt_edgeFunction(sheared2.xy, sheared1.xy);
-    float v = osgrt_edgeFunction(sheared0.xy, sheared2.xy);
-    float w = osgrt_edgeFunction(sheared1.xy, sheared0.xy);
-    if ((u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0)) return false;
-    float det = u + v + w;
-    if (det == 0.0) return false;
-    float scaledT = u * sheared0.z + v * sheared1.z + w * sheared2.z;
-    float inverseDet = 1.0 / det;
-    t = scaledT * inverseDet;
-    st = vec2(v, w) * inverseDet;
-    return t > 0.0 && t < tMax;
-}
-
 /// Woop, Benthin & Wald, "Watertight Ray/Triangle Intersection" (JCGT 2(1), 2013): per ray, the
 /// axis kz of the direction's largest component, kx and ky after it (swapped when d[kz] < 0, to
 /// keep the winding), and the shear (d[kx] / d[kz], d[ky] / d[kz], 1 / d[kz]); the vertices are
@@ -229,11 +160,6 @@ bool intersectWatertightPrepared(WatertightRay ray, vec3 a, vec3 b, vec3 c, floa
 bool intersectWatertight(vec3 origin, vec3 direction, vec3 a, vec3 b, vec3 c, float tMax,
                          out float t, out vec2 st)
 {
-#ifndef OSGRT_DISABLE_SHEAR_BY_DOTS
-    // The speed-up shear-by-dots: the same sheared vertices without per-lane component indexing.
-    return intersectWatertightPrepared(prepareWatertightRay(origin, direction), a, b, c, tMax, t,
-                                       st);
-#else
     t = 0.0;
     st = vec2(0.0);
     vec3 magnitude = abs(direction);
@@ -263,7 +189,6 @@ bool intersectWatertight(vec3 origin, vec3 direction, vec3 a, vec3 b, vec3 c, fl
     t = scaledT * inverseDet;
     st = vec2(v, w) * inverseDet;
     return t > 0.0 && t < tMax;
-#endif
 }
 
 /// Baldwin & Weber, "Fast Ray-Triangle Intersections by Coordinate Transformation" (JCGT 5(3),

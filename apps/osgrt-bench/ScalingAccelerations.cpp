@@ -48,6 +48,15 @@ std::vector<ScalingAcceleration> scalingAccelerations()
         const bool bvh = accel == AccelerationStructure::Bvh;
         accels.push_back(
             {name, "accel=" + name, bvh ? &bvhBytes : &spheresBytes, bvh ? &bvhBuild : &noBuild});
+        // The BVH once more with each speed-up compiled out, in the same run and rounds, so
+        // that what each gives is a ratio measured side by side (docs/tracer-speedups.md).
+        if (bvh)
+            for (TracerSpeedUp speedUp : allTracerSpeedUps())
+            {
+                const std::string off = tracerSpeedUpName(speedUp);
+                accels.push_back({name + "-without-" + off, "accel=" + name + " disable=" + off,
+                                  &bvhBytes, &bvhBuild});
+            }
     }
     return accels;
 }

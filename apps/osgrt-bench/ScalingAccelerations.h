@@ -20,7 +20,8 @@ struct ScalingAcceleration
     double (*buildMilliseconds)(const PackStats& stats);
 };
 
-/// Every structure the plugin offers, in allAccelerationStructures()' order.
+/// Every structure the plugin offers, in allAccelerationStructures()' order; after bvh, bvh with
+/// each tracer speed-up disabled ("bvh-without-stack-links": accel=bvh disable=stack-links).
 std::vector<ScalingAcceleration> scalingAccelerations();
 
 } // namespace osgrt::bench

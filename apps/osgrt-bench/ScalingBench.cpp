@@ -119,7 +119,8 @@ public:
             m.row.bvhBuildMs = m.accel.buildMilliseconds(packed.stats);
             // This structure's own first reflection rays at its image size, once: the rays
             // are the same whichever structure casts them, the first hits should be too.
-            m.ok = readRays(file + ".raytrace", m.accel, m.row.width, m.row.height, m.gpu);
+            m.ok = readRays(file + ".raytrace", m.accel, m.row.width, m.row.height, m.gpu) &&
+                   readWork(file + ".raytrace", m.accel, m.row.width, m.row.height, m.row.work);
             m.row.reflectionRays = m.gpu.tracedRays;
             m.packets = pixelTilePackets(m.gpu.pixels);
             ok = ok && m.ok;
@@ -240,7 +241,9 @@ private:
                   << (row.reducedSize ? " (reduced size)" : "") << " " << row.width << "x"
                   << row.height << ", median (min-max) of " << row.repeats << " repetitions: frame "
                   << row.frameMs.median << " ms, reflection pass " << spread(row.passMs, 1.0)
-                  << " ms, " << spread(row.gpuRaysPerSecond, 1e-6) << " M rays/s; ";
+                  << " ms, " << spread(row.gpuRaysPerSecond, 1e-6) << " M rays/s; per ray "
+                  << row.work.stepsPerRay << " steps, " << row.work.nodeFetchesPerRay
+                  << " node fetches, " << row.work.triangleTestsPerRay << " triangle tests; ";
 #if OSGRT_BENCH_HAS_EMBREE
         std::cout << "Embree rtcIntersect1 " << spread(row.embreeRaysPerSecond, 1e-6)
                   << " M rays/s, rtcIntersect8 (" << (row.embree8Native ? "native" : "emulated")
@@ -304,6 +307,19 @@ private:
         std::string error;
         if (!readGpuReflectionRays(toFloatImage(*origin.image), toFloatImage(*direction.image),
                                    toFloatImage(*hits.image), rays, error))
+            return fail("'" + file + "': " + error);
+        return true;
+    }
+
+    /// The structure's traversal counts per ray at the row's size.
+    bool readWork(const std::string& file, const ScalingAcceleration& accel, int width, int height,
+                  TraversalCounts& work)
+    {
+        const RenderResult counted =
+            render(file, timedOptions(accel) + " debug=traversal-counts", width, height, 1);
+        if (!counted.ok) return fail(counted.error);
+        std::string error;
+        if (!readTraversalCounts(toFloatImage(*counted.image), work, error))
             return fail("'" + file + "': " + error);
         return true;
     }

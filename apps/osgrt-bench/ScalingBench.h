@@ -4,6 +4,7 @@
 #include "BenchOptions.h"
 #include "BenchReport.h"
 #include "Spread.h"
+#include "TraversalCounts.h"
 
 #include <cstdint>
 #include <string>
@@ -53,6 +54,9 @@ struct ScalingRow
     /// Fraction of the rays whose packet first hit is the single-ray one (anchor::sameFirstHit).
     double embree8FirstHitAgreement = 0.0;
     unsigned int glErrors = 0;
+    /// What this structure's rays cost, from one debug=traversal-counts render at the row's
+    /// size (TraversalCounts.h): they explain the pass time, the timed renders carry no counters.
+    TraversalCounts work;
 };
 
 /// The ratios the scaling measurement is for, from one run's rows; 0 where the run

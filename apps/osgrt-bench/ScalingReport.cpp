@@ -60,6 +60,9 @@ const std::vector<ScalingColumn>& scalingColumns()
         {"gpu_over_embree8_max", [](R r) { return number(r.gpuOverEmbree8.max); }},
         {"embree8_native", [](R r) { return number(r.embree8Native ? 1 : 0); }},
         {"embree8_first_hit_agreement", [](R r) { return number(r.embree8FirstHitAgreement); }},
+        {"steps_per_ray", [](R r) { return number(r.work.stepsPerRay); }},
+        {"node_fetches_per_ray", [](R r) { return number(r.work.nodeFetchesPerRay); }},
+        {"triangle_tests_per_ray", [](R r) { return number(r.work.triangleTestsPerRay); }},
     };
     return columns;
 }

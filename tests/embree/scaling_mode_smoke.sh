@@ -5,7 +5,10 @@
 # first hits equal the GPU's (debug=first-hit) for at least 99% of them and its packets'
 # (rtcIntersect8) its single rays' for all; every rate and ratio is a median within its min and
 # max over 2 repetitions, and the ratios are the rates' (per repetition, so within the spread
-# the rates allow). Not a timing test.
+# the rates allow); each row's traversal counts per ray are those of its structure (bvh and its
+# speed-up variants: steps, node fetches and triangle tests; spheres: no node fetches), and
+# bvh-without-stack-links fetches more nodes than bvh (a pop fetches again) with the same steps
+# and triangle tests. Not a timing test.
 set -eu
 bench=$1
 work=$2
@@ -25,7 +28,8 @@ expected = ["requested_triangles", "triangles", "accel", "options", "width", "he
             "embree_rays_per_s_max", "gpu_over_embree_min", "gpu_over_embree_max",
             "embree8_rays_per_s", "embree8_rays_per_s_min", "embree8_rays_per_s_max",
             "gpu_over_embree8", "gpu_over_embree8_min", "gpu_over_embree8_max", "embree8_native",
-            "embree8_first_hit_agreement", "gl_renderer"]
+            "embree8_first_hit_agreement", "steps_per_ray", "node_fetches_per_ray",
+            "triangle_tests_per_ray", "gl_renderer"]
 with open(sys.argv[1]) as f:
     reader = csv.DictReader(f)
     rows = list(reader)
@@ -80,6 +84,22 @@ for r in rows:
     if float(r["embree8_first_hit_agreement"]) != 1.0:
         failures.append("%s: Embree's packets find the single rays' first hits for only %s" %
                         (name, r["embree8_first_hit_agreement"]))
+by_key = {(r["triangles"], r["accel"]): r for r in rows}
+for r in rows:
+    name = "%s triangles, %s" % (r["triangles"], r["accel"])
+    steps, fetches, tests = (float(r[c]) for c in ("steps_per_ray", "node_fetches_per_ray",
+                                                    "triangle_tests_per_ray"))
+    bvh = r["accel"].startswith("bvh")
+    if not (steps >= 1 and tests >= 1 and (fetches >= 1 if bvh else fetches == 0)):
+        failures.append("%s: traversal counts per ray %s, %s, %s" % (name, steps, fetches, tests))
+    if r["accel"] == "bvh-without-stack-links":
+        base = by_key.get((r["triangles"], "bvh"))
+        if base is None or not (float(base["node_fetches_per_ray"]) < fetches and
+                                float(base["steps_per_ray"]) == steps and
+                                float(base["triangle_tests_per_ray"]) == tests):
+            failures.append("%s: counts do not differ from bvh's by the pops' fetches" % name)
+if not any(r["accel"] == "bvh-without-stack-links" for r in rows):
+    failures.append("no row with the stack-links speed-up disabled")
 with open(sys.argv[2]) as f:
     data = json.load(f)
 if len(data["rows"]) != len(rows) or "ratios" not in data or "gl_renderer" not in data["environment"]:
