@@ -127,17 +127,28 @@ public:
         }
         for (unsigned repetition = 0; repetition < _options.repeats; ++repetition)
         {
-            for (Measured& m : measured)
-                if (m.ok) m.ok = timeRender(file, m, ok);
+            timeRenders(file, measured, ok);
 #if OSGRT_BENCH_HAS_EMBREE
             for (Measured& m : measured)
                 if (m.ok) traceEmbree(embree, tieDistance, m, repetition == 0);
 #endif
         }
+        const Measured* bvh = nullptr;
+        for (const Measured& m : measured)
+            if (m.ok && m.row.accel == "bvh") bvh = &m;
         for (Measured& m : measured)
         {
             if (!m.ok) continue;
             ScalingRow& row = m.row;
+            if (bvh && bvh->row.width == row.width && bvh->row.height == row.height &&
+                bvh->repetitions.size() == m.repetitions.size())
+            {
+                std::vector<double> ratios;
+                for (std::size_t i = 0; i < m.repetitions.size(); ++i)
+                    if (bvh->repetitions[i].passMs > 0.0)
+                        ratios.push_back(m.repetitions[i].passMs / bvh->repetitions[i].passMs);
+                if (!ratios.empty()) row.passOverBvh = spreadOf(ratios);
+            }
             const ScalingRepeatSummary summary =
                 summariseRepetitions(m.repetitions, row.reflectionRays);
             row.repeats = summary.repeats;
@@ -188,24 +199,52 @@ private:
         return row;
     }
 
-    /// One repetition's timed render of m's structure, appended to m.repetitions; false (and
-    /// ok false) when it failed.
-    bool timeRender(const std::string& file, Measured& m, bool& ok)
+    /// One repetition's timed renders, appended to each structure's m.repetitions: the
+    /// structures measured at one image size share one viewer and take turns frame by frame
+    /// (renderAlternating), so that their ratios hold on a machine whose load changes. A
+    /// failed render sets m.ok and ok false; GL errors of a shared render count for each of its
+    /// structures.
+    void timeRenders(const std::string& file, std::vector<Measured>& measured, bool& ok)
     {
-        _glErrors->reset();
-        const RenderResult timed =
-            render(file + ".raytrace", m.row.options, m.row.width, m.row.height, m.row.frames);
-        if (!timed.ok)
+        std::vector<bool> done(measured.size(), false);
+        for (std::size_t first = 0; first < measured.size(); ++first)
         {
-            ok = fail(timed.error);
-            return false;
+            if (done[first] || !measured[first].ok) continue;
+            std::vector<Measured*> group;
+            std::vector<std::string> variants;
+            for (std::size_t i = first; i < measured.size(); ++i)
+                if (!done[i] && measured[i].ok &&
+                    measured[i].row.width == measured[first].row.width &&
+                    measured[i].row.height == measured[first].row.height)
+                {
+                    done[i] = true;
+                    group.push_back(&measured[i]);
+                    variants.push_back(measured[i].row.options);
+                }
+            _glErrors->reset();
+            const std::vector<RenderResult> timed =
+                renderAlternating(request(file + ".raytrace", "", group.front()->row.width,
+                                          group.front()->row.height, group.front()->row.frames),
+                                  variants);
+            const unsigned int errors = _glErrors->getCount();
+            for (std::size_t i = 0; i < group.size(); ++i)
+            {
+                Measured& m = *group[i];
+                if (!timed[i].ok)
+                {
+                    m.ok = false;
+                    ok = fail(timed[i].error);
+                    continue;
+                }
+                _environment.noteRenderer(timed[i].gl.vendor, timed[i].gl.renderer,
+                                          timed[i].gl.version);
+                m.row.glErrors += errors;
+                ScalingRepetition repetition;
+                repetition.frameMs = spreadOf(times(timed[i], false)).median;
+                repetition.passMs = spreadOf(times(timed[i], true)).median;
+                m.repetitions.push_back(repetition);
+            }
         }
-        m.row.glErrors += _glErrors->getCount();
-        ScalingRepetition repetition;
-        repetition.frameMs = spreadOf(times(timed, false)).median;
-        repetition.passMs = spreadOf(times(timed, true)).median;
-        m.repetitions.push_back(repetition);
-        return true;
     }
 
 #if OSGRT_BENCH_HAS_EMBREE
@@ -243,7 +282,8 @@ private:
                   << row.frameMs.median << " ms, reflection pass " << spread(row.passMs, 1.0)
                   << " ms, " << spread(row.gpuRaysPerSecond, 1e-6) << " M rays/s; per ray "
                   << row.work.stepsPerRay << " steps, " << row.work.nodeFetchesPerRay
-                  << " node fetches, " << row.work.triangleTestsPerRay << " triangle tests; ";
+                  << " node fetches, " << row.work.triangleTestsPerRay << " triangle tests; pass "
+                  << spread(row.passOverBvh, 1.0) << " x bvh's; ";
 #if OSGRT_BENCH_HAS_EMBREE
         std::cout << "Embree rtcIntersect1 " << spread(row.embreeRaysPerSecond, 1e-6)
                   << " M rays/s, rtcIntersect8 (" << (row.embree8Native ? "native" : "emulated")
@@ -273,8 +313,8 @@ private:
         return options;
     }
 
-    RenderResult render(const std::string& file, const std::string& readerOptions, int width,
-                        int height, unsigned int frames)
+    static RenderRequest request(const std::string& file, const std::string& readerOptions,
+                                 int width, int height, unsigned int frames)
     {
         const scenes::ScalingSceneCamera view;
         RenderRequest request;
@@ -287,7 +327,13 @@ private:
         request.eye = view.eye;
         request.center = view.centre;
         request.up = view.up;
-        RenderResult result = renderTimed(request);
+        return request;
+    }
+
+    RenderResult render(const std::string& file, const std::string& readerOptions, int width,
+                        int height, unsigned int frames)
+    {
+        RenderResult result = renderTimed(request(file, readerOptions, width, height, frames));
         if (result.ok)
             _environment.noteRenderer(result.gl.vendor, result.gl.renderer, result.gl.version);
         return result;

@@ -29,8 +29,12 @@ struct ScalingRow
     bool reducedSize = false; ///< measured at --reduced-size instead of --size
     unsigned repeats = 0;
 
-    Spread frameMs;                   ///< of each repetition's median frame
-    Spread passMs;                    ///< of each repetition's median reflection pass
+    Spread frameMs; ///< of each repetition's median frame
+    Spread passMs;  ///< of each repetition's median reflection pass
+    /// This structure's pass time over bvh's, formed per repetition (the two took turns frame by
+    /// frame in one viewer), then median, min and max: the on/off measure of a speed-up. 0 when
+    /// the two were not measured at the same image size.
+    Spread passOverBvh;
     std::uint64_t reflectionRays = 0; ///< rays the GPU traced at this width x height
     Spread gpuRaysPerSecond;          ///< reflectionRays over each repetition's pass time
 

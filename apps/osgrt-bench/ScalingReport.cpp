@@ -63,6 +63,9 @@ const std::vector<ScalingColumn>& scalingColumns()
         {"steps_per_ray", [](R r) { return number(r.work.stepsPerRay); }},
         {"node_fetches_per_ray", [](R r) { return number(r.work.nodeFetchesPerRay); }},
         {"triangle_tests_per_ray", [](R r) { return number(r.work.triangleTestsPerRay); }},
+        {"pass_over_bvh", [](R r) { return number(r.passOverBvh.median); }},
+        {"pass_over_bvh_min", [](R r) { return number(r.passOverBvh.min); }},
+        {"pass_over_bvh_max", [](R r) { return number(r.passOverBvh.max); }},
     };
     return columns;
 }

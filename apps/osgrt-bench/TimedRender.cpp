@@ -6,6 +6,7 @@
 #include "headless/HeadlessViewer.h"
 
 #include <osg/Group>
+#include <osg/Switch>
 #include <osgGA/TrackballManipulator>
 #include <osgViewer/Viewer>
 
@@ -83,6 +84,72 @@ RenderResult renderTimed(const RenderRequest& request)
     }
     result.ok = true;
     return result;
+}
+
+std::vector<RenderResult> renderAlternating(const RenderRequest& request,
+                                            const std::vector<std::string>& variants)
+{
+    std::vector<RenderResult> results(variants.size());
+    auto failAll = [&results](const std::string& error)
+    {
+        for (RenderResult& result : results)
+        {
+            result.ok = false;
+            result.error = error;
+        }
+        return results;
+    };
+    // The timer's cull callback goes on the switch, which culls only the variant shown: each
+    // frame's reflection bin is that variant's.
+    osg::ref_ptr<osg::Switch> shown = new osg::Switch;
+    for (const std::string& options : variants)
+    {
+        const SceneLoadResult loaded = loadScene(request.sceneFile, options);
+        if (loaded.status != SceneLoadStatus::Loaded) return failAll(loaded.error);
+        shown->addChild(loaded.scene.get(), false);
+    }
+    if (variants.empty()) return results;
+
+    osgViewer::Viewer viewer;
+    if (request.homeCamera) viewer.setCameraManipulator(new osgGA::TrackballManipulator);
+    viewer.setSceneData(shown.get());
+    HeadlessSettings settings;
+    settings.width = request.width;
+    settings.height = request.height;
+    std::string error;
+    osg::ref_ptr<HeadlessGraphicsContext> context = setUpHeadlessViewer(viewer, settings, error);
+    if (!context) return failAll(error);
+    if (!request.homeCamera)
+        viewer.getCamera()->setViewMatrixAsLookAt(request.eye, request.center, request.up);
+    osg::ref_ptr<GpuPassTimer> timer = new GpuPassTimer(reflectionPassBinNumber);
+    timer->install(*viewer.getCamera(), *shown);
+    viewer.realize();
+    if (!viewer.isRealized() || !context->makeCurrent())
+        return failAll("cannot use the offscreen OpenGL context: " + context->getError());
+    const GLInfo gl = queryCurrentGLInfo();
+    context->releaseContext();
+
+    // The untimed round compiles every variant's program and uploads its scene.
+    for (unsigned int round = 0; round <= request.frames; ++round)
+        for (std::size_t v = 0; v < variants.size(); ++v)
+        {
+            shown->setSingleChildOn(unsigned(v));
+            timer->clear();
+            const auto start = std::chrono::steady_clock::now();
+            viewer.frame(0.0);
+            const std::chrono::duration<double, std::milli> wall =
+                std::chrono::steady_clock::now() - start;
+            if (round == 0) continue;
+            results[v].wallMs.push_back(wall.count());
+            for (const GpuFrameTime& time : timer->frames())
+                results[v].gpuTimes.push_back(time);
+        }
+    for (RenderResult& result : results)
+    {
+        result.gl = gl;
+        result.ok = true;
+    }
+    return results;
 }
 
 } // namespace osgrt::bench

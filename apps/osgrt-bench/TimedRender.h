@@ -47,6 +47,15 @@ struct RenderResult
 /// counted by whatever GLErrorCounter is installed.
 RenderResult renderTimed(const RenderRequest& request);
 
+/// request.sceneFile loaded once per option string of `variants` (each one's reader options),
+/// all in one viewer under an osg::Switch that shows one per frame in turn: request.frames
+/// rounds of every variant, after one untimed round. A machine's changing load then falls on
+/// every variant alike, so the ratio of two variants' times is measured side by side, frame by
+/// frame. One result per variant, in order; gpuTimes and wallMs hold its frames, image is
+/// empty (the captures are renderTimed's). ok false (error set) when any fails to load or render.
+std::vector<RenderResult> renderAlternating(const RenderRequest& request,
+                                            const std::vector<std::string>& variants);
+
 } // namespace osgrt::bench
 
 #endif

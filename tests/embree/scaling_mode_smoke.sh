@@ -8,7 +8,8 @@
 # the rates allow); each row's traversal counts per ray are those of its structure (bvh and its
 # speed-up variants: steps, node fetches and triangle tests; spheres: no node fetches), and
 # bvh-without-stack-links fetches more nodes than bvh (a pop fetches again) with the same steps
-# and triangle tests. Not a timing test.
+# and triangle tests; the structures' pass times over bvh's (taken turns frame by frame) are
+# ordered and bvh's own is 1. Not a timing test.
 set -eu
 bench=$1
 work=$2
@@ -29,7 +30,8 @@ expected = ["requested_triangles", "triangles", "accel", "options", "width", "he
             "embree8_rays_per_s", "embree8_rays_per_s_min", "embree8_rays_per_s_max",
             "gpu_over_embree8", "gpu_over_embree8_min", "gpu_over_embree8_max", "embree8_native",
             "embree8_first_hit_agreement", "steps_per_ray", "node_fetches_per_ray",
-            "triangle_tests_per_ray", "gl_renderer"]
+            "triangle_tests_per_ray", "pass_over_bvh", "pass_over_bvh_min", "pass_over_bvh_max",
+            "gl_renderer"]
 with open(sys.argv[1]) as f:
     reader = csv.DictReader(f)
     rows = list(reader)
@@ -98,6 +100,13 @@ for r in rows:
                                 float(base["steps_per_ray"]) == steps and
                                 float(base["triangle_tests_per_ray"]) == tests):
             failures.append("%s: counts do not differ from bvh's by the pops' fetches" % name)
+    # The structures at one image size take turns in one viewer: each has its pass time over
+    # bvh's from the same repetitions, bvh itself exactly 1.
+    over = [float(r["pass_over_bvh" + s]) for s in ("_min", "", "_max")]
+    if r["accel"] == "bvh" and over != [1.0, 1.0, 1.0]:
+        failures.append("%s: pass_over_bvh %s, not 1" % (name, over))
+    if r["accel"].startswith("bvh-without-") and not 0 < over[0] <= over[1] <= over[2]:
+        failures.append("%s: pass_over_bvh %s" % (name, over))
 if not any(r["accel"] == "bvh-without-stack-links" for r in rows):
     failures.append("no row with the stack-links speed-up disabled")
 with open(sys.argv[2]) as f:
