@@ -15,6 +15,47 @@
 
 namespace osgrt::bench
 {
+namespace
+{
+
+/// The viewer of a timed render: `root` as its scene, the request's size and camera, the pass
+/// timer on `timed` (whose cull creates the reflection bin), realized; null (error set) when no
+/// context could be made current. The context is released again.
+osg::ref_ptr<HeadlessGraphicsContext> setUpTimedViewer(osgViewer::Viewer& viewer,
+                                                       const RenderRequest& request,
+                                                       osg::Node& root, GpuPassTimer& timer,
+                                                       GLInfo& gl, std::string& error)
+{
+    if (request.homeCamera) viewer.setCameraManipulator(new osgGA::TrackballManipulator);
+    viewer.setSceneData(&root);
+    HeadlessSettings settings;
+    settings.width = request.width;
+    settings.height = request.height;
+    osg::ref_ptr<HeadlessGraphicsContext> context = setUpHeadlessViewer(viewer, settings, error);
+    if (!context) return nullptr;
+    if (!request.homeCamera)
+        viewer.getCamera()->setViewMatrixAsLookAt(request.eye, request.center, request.up);
+    timer.install(*viewer.getCamera(), root);
+    viewer.realize();
+    if (!viewer.isRealized() || !context->makeCurrent())
+    {
+        error = "cannot use the offscreen OpenGL context: " + context->getError();
+        return nullptr;
+    }
+    gl = queryCurrentGLInfo();
+    // Once per run, as osgrt-render prints them: every render of a run uses the same backend.
+    static bool printed = false;
+    if (!printed)
+    {
+        printBackend(std::cout, "osgrt-bench", *context);
+        printGLInfo(std::cout, "osgrt-bench", gl);
+        printed = true;
+    }
+    context->releaseContext();
+    return context;
+}
+
+} // namespace
 
 RenderResult renderTimed(const RenderRequest& request)
 {
@@ -32,35 +73,8 @@ RenderResult renderTimed(const RenderRequest& request)
     timed->addChild(loaded.scene.get());
 
     osgViewer::Viewer viewer;
-    if (request.homeCamera) viewer.setCameraManipulator(new osgGA::TrackballManipulator);
-    viewer.setSceneData(timed.get());
-    HeadlessSettings settings;
-    settings.width = request.width;
-    settings.height = request.height;
-    osg::ref_ptr<HeadlessGraphicsContext> context =
-        setUpHeadlessViewer(viewer, settings, result.error);
-    if (!context) return result;
-    if (!request.homeCamera)
-        viewer.getCamera()->setViewMatrixAsLookAt(request.eye, request.center, request.up);
     osg::ref_ptr<GpuPassTimer> timer = new GpuPassTimer(reflectionPassBinNumber);
-    timer->install(*viewer.getCamera(), *timed);
-
-    viewer.realize();
-    if (!viewer.isRealized() || !context->makeCurrent())
-    {
-        result.error = "cannot use the offscreen OpenGL context: " + context->getError();
-        return result;
-    }
-    result.gl = queryCurrentGLInfo();
-    // Once per run, as osgrt-render prints them: every render of a run uses the same backend.
-    static bool printed = false;
-    if (!printed)
-    {
-        printBackend(std::cout, "osgrt-bench", *context);
-        printGLInfo(std::cout, "osgrt-bench", result.gl);
-        printed = true;
-    }
-    context->releaseContext();
+    if (!setUpTimedViewer(viewer, request, *timed, *timer, result.gl, result.error)) return result;
 
     // Every frame at simulation time 0: animated scenes hold the pose the CPU reference is
     // collected in (placeAnimationsAtTimeZero), so accuracy compares the same scene.
@@ -111,23 +125,10 @@ std::vector<RenderResult> renderAlternating(const RenderRequest& request,
     if (variants.empty()) return results;
 
     osgViewer::Viewer viewer;
-    if (request.homeCamera) viewer.setCameraManipulator(new osgGA::TrackballManipulator);
-    viewer.setSceneData(shown.get());
-    HeadlessSettings settings;
-    settings.width = request.width;
-    settings.height = request.height;
-    std::string error;
-    osg::ref_ptr<HeadlessGraphicsContext> context = setUpHeadlessViewer(viewer, settings, error);
-    if (!context) return failAll(error);
-    if (!request.homeCamera)
-        viewer.getCamera()->setViewMatrixAsLookAt(request.eye, request.center, request.up);
     osg::ref_ptr<GpuPassTimer> timer = new GpuPassTimer(reflectionPassBinNumber);
-    timer->install(*viewer.getCamera(), *shown);
-    viewer.realize();
-    if (!viewer.isRealized() || !context->makeCurrent())
-        return failAll("cannot use the offscreen OpenGL context: " + context->getError());
-    const GLInfo gl = queryCurrentGLInfo();
-    context->releaseContext();
+    GLInfo gl;
+    std::string error;
+    if (!setUpTimedViewer(viewer, request, *shown, *timer, gl, error)) return failAll(error);
 
     // The untimed round compiles every variant's program and uploads its scene.
     for (unsigned int round = 0; round <= request.frames; ++round)
