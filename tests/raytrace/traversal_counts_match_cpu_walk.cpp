@@ -29,6 +29,7 @@
 #include <cstring>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace
@@ -130,21 +131,14 @@ public:
         }
     }
 
-    int drawableTriangleCount(int drawable) const
+    /// The drawable record's first triangle and triangle count.
+    std::pair<int, int> drawableTriangles(int drawable) const
     {
         const osg::Vec4f ranges =
             slot(osgrt::PackedBufferId::sceneRecords, _packed.drawableRecordsStart +
                                                           drawable * osgrt::layout::drawableSlots +
                                                           osgrt::layout::drawable::ranges);
-        return bits(ranges.y());
-    }
-    int drawableFirstTriangle(int drawable) const
-    {
-        const osg::Vec4f ranges =
-            slot(osgrt::PackedBufferId::sceneRecords, _packed.drawableRecordsStart +
-                                                          drawable * osgrt::layout::drawableSlots +
-                                                          osgrt::layout::drawable::ranges);
-        return bits(ranges.x());
+        return {bits(ranges.x()), bits(ranges.y())};
     }
 
     const osgrt::PackedScene& packed() const { return _packed; }
@@ -341,8 +335,9 @@ Counts walkSpheres(const PackedReader& reader, const osg::Vec3f& origin,
         ++counts.steps;
         const PackedReader::Instance instance = reader.instance(d);
         if (!mayHitSphere(origin, direction, instance.sphere, tBest)) continue;
+        const std::pair<int, int> triangles = reader.drawableTriangles(d);
         testLeaf(reader, toStoredPoint(instance, origin), toStoredVector(instance, direction),
-                 reader.drawableFirstTriangle(d), reader.drawableTriangleCount(d), tBest, counts);
+                 triangles.first, triangles.second, tBest, counts);
     }
     return counts;
 }
