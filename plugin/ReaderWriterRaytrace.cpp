@@ -18,6 +18,7 @@
 #include <osgDB/ReadFile>
 #include <osgDB/Registry>
 
+#include <algorithm>
 #include <chrono>
 #include <climits>
 #include <sstream>
@@ -127,9 +128,10 @@ public:
         // No context exists yet: only the limits of GLSL and osg::Image apply here; pass 2 checks
         // the context's GL_MAX_TEXTURE_BUFFER_SIZE at its first cull (ContextSupportCallback).
         osgrt::PackedScene packed;
-        const osgrt::TriangleLayout triangleLayout = osgrt::readsPrecomputedRows(settings.method)
-                                                         ? osgrt::TriangleLayout::BaldwinWeberRows
-                                                         : osgrt::TriangleLayout::Vertices;
+        const osgrt::TriangleLayout triangleLayout = osgrt::triangleLayoutFor(
+            osgrt::readsPrecomputedRows(settings.method),
+            std::find(settings.disabled.begin(), settings.disabled.end(),
+                      osgrt::TracerSpeedUp::SharedVertices) != settings.disabled.end());
         if (!osgrt::packScene(collected, GLint(INT_MAX), packed, error, triangleLayout))
             return unchanged(model, modelFile, LoaderStage::Pack, error);
         for (const std::string& warning : packed.warnings)

@@ -31,8 +31,10 @@
 //
 //   sampler                  format   contents (slot index -> value)
 //   osgrt_sceneRecords       RGBA32F  lights | materials | drawables | textures (records below)
-//   osgrt_trianglePositions  RGBA32F  per triangle: 3 vertices, or 4 slots of Baldwin-Weber rows
-//   osgrt_triangleNormals    RGBA32F  3 slots per triangle: 3*t + v = unit normal, w = 0
+//   osgrt_trianglePositions  RGBA32F  per triangle: its 3 vertex slots, then the shared vertices;
+//                                     or 3 vertices, or 4 slots of Baldwin-Weber rows
+//   osgrt_triangleNormals    RGBA32F  3 slots per triangle: 3*t + v = unit normal, w = 0 (not in
+//                                     the shared-vertex layout, whose vertices hold the normals)
 //   osgrt_vertexTexCoords    RGBA32F  2 texcoords per slot, textured drawables only
 //   osgrt_vertexColors       RGBA32F  1 colour per slot, drawables with vertex colours only
 //   osgrt_textureTexels      RGBA8    all texels of all scene textures, row after row
@@ -112,9 +114,31 @@
 //   osg::Image are stored once even when two directory entries (different wrap/filter) use them.
 //
 // --- osgrt_trianglePositions ----------------------------------------------------------------
-//   Two layouts, chosen when the scene is packed (the intersection method decides) and told to
-//   the shader by the uniform osgrt_triangleLayout. Both hold each triangle in its geometry's
-//   stored frame (osgrt_instances below), in its BVH's leaf order:
+//   Three layouts, chosen when the scene is packed (the intersection method and disable=
+//   shared-vertices decide) and told to the shader by the uniform osgrt_triangleLayout; the
+//   vertex-based tests read the vertices as the define OSGRT_DISABLE_SHARED_VERTICES says, which
+//   the graph sets exactly for the vertex layout (a branch on the uniform would cost every
+//   triangle test). All hold each triangle in its geometry's stored frame (osgrt_instances
+//   below), in its BVH's leaf order:
+//
+//   OSGRT_TRIANGLE_LAYOUT_SHARED_VERTICES (2), the default, read by the barycentric, geometric,
+//   Moller-Trumbore and watertight tests:              [OSGRT_SHARED_VERTEX_SLOTS_PER_TRIANGLE]
+//   slot t (0 <= t < triangle count): int slot of vertex 0, of vertex 1, of vertex 2 of triangle
+//   t (absolute slots of this buffer, counter-clockwise about the front face), int index of the
+//   triangle among the collected triangles of the first drawable using its geometry (its source
+//   before the BVH reordered it). 16 bytes per triangle.
+//   Then the vertex records, one slot each:               [OSGRT_SHARED_VERTEX_SLOTS_PER_VERTEX]
+//   each distinct vertex of a geometry once (a position and an encoded normal that are bit for
+//   bit equal are one vertex; geometries share none, so each stays in its own stored frame), in
+//   the order the geometry's triangles first name them: xyz = position, w = its unit normal in
+//   the stored frame, octahedrally encoded: the 32 bits of w (floatBitsToUint) are x in the low
+//   and y in the high 16 bits, each a signed 16-bit integer in [-S, S] with
+//   S = OSGRT_OCTAHEDRAL_NORMAL_SCALE; with ex = max(x / S, -1), ey = max(y / S, -1),
+//   n = (ex, ey, 1 - |ex| - |ey|), and where n.z < 0, n.xy = ((1 - |ey|) sign(ex),
+//   (1 - |ex|) sign(ey)) (sign(0) = +1); the normal is normalize(n). The code
+//   OSGRT_OCTAHEDRAL_ZERO_NORMAL (both halves -32768) is the zero normal. 16 bytes per vertex (a
+//   closed mesh has about half a vertex per triangle). Texcoords and colours stay per triangle
+//   corner (their buffers below are the same in every layout).
 //
 //   OSGRT_TRIANGLE_LAYOUT_VERTICES (0), read by the barycentric, geometric, Moller-Trumbore and
 //   watertight tests:                                               [OSGRT_SLOTS_PER_TRIANGLE]
@@ -196,7 +220,9 @@
 // `spheres` scan needs no stack).
 //
 // Bytes per triangle: 96 untextured, 120 textured, +48 with vertex colours (once per geometry,
-// however many drawables share it; the Baldwin-Weber layout adds 16 to each); plus 64 per
+// however many drawables share it; the Baldwin-Weber layout adds 16 to each, the shared-vertex
+// layout takes 16 + 16 per vertex instead of 96: 24 for a mesh of half a vertex per triangle,
+// 64 for a triangle soup); plus 64 per
 // drawable, 96 per distinct material, 112 per light, 48 + 4 * width * height per texture; BVH: 32
 // bytes per node (at most 2 n - 1 nodes for n triangles, about n / 2 with leaves of 4), 128 per
 // drawable plus 32 per top-level node.
@@ -204,6 +230,8 @@
 
 // The layout's constants and the eight samplers, generated from plugin/pack/ (see above).
 #include "scene_layout_values.glsl"
+// What fetchTriangle reads (osgrt_trianglePositions above; plugin/graph/RaytraceGraph.cpp).
+#pragma import_defines(OSGRT_DISABLE_SHARED_VERTICES)
 
 uniform int osgrt_lightCount;
 uniform int osgrt_materialCount;
@@ -268,7 +296,6 @@ struct SceneTriangle
     vec3 position0;
     vec3 position1;
     vec3 position2;
-    int drawableIndex;
 };
 
 struct BvhNode
@@ -365,17 +392,43 @@ SceneDrawable fetchDrawable(int index)
     return drawable;
 }
 
-/// The vertices and drawable of a triangle; the vertex layout only.
+/// The vertices of a triangle; the shared-vertex and vertex layouts, as the define says (see
+/// osgrt_trianglePositions above).
 SceneTriangle fetchTriangle(int index)
 {
-    int base = index * OSGRT_SLOTS_PER_TRIANGLE;
-    vec4 vertex0 = texelFetch(osgrt_trianglePositions, base);
     SceneTriangle triangle;
-    triangle.position0 = vertex0.xyz;
+#ifdef OSGRT_DISABLE_SHARED_VERTICES
+    int base = index * OSGRT_SLOTS_PER_TRIANGLE;
+    triangle.position0 = texelFetch(osgrt_trianglePositions, base).xyz;
     triangle.position1 = texelFetch(osgrt_trianglePositions, base + 1).xyz;
     triangle.position2 = texelFetch(osgrt_trianglePositions, base + 2).xyz;
-    triangle.drawableIndex = floatBitsToInt(vertex0.w);
+#else
+    ivec4 corners = floatBitsToInt(
+        texelFetch(osgrt_trianglePositions, index * OSGRT_SHARED_VERTEX_SLOTS_PER_TRIANGLE));
+    triangle.position0 = texelFetch(osgrt_trianglePositions, corners.x).xyz;
+    triangle.position1 = texelFetch(osgrt_trianglePositions, corners.y).xyz;
+    triangle.position2 = texelFetch(osgrt_trianglePositions, corners.z).xyz;
+#endif
     return triangle;
+}
+
+bool osgrt_sharedVertexLayout()
+{
+    return osgrt_triangleLayout == OSGRT_TRIANGLE_LAYOUT_SHARED_VERTICES;
+}
+
+/// The unit normal of an octahedral code, as the shared-vertex layout above describes it.
+vec3 decodeOctahedralNormal(uint code)
+{
+    if (code == uint(OSGRT_OCTAHEDRAL_ZERO_NORMAL)) return vec3(0.0);
+    // int(code << 16) >> 16 sign-extends the low half, int(code) >> 16 the high one.
+    vec2 e = max(vec2(float(int(code << 16u) >> 16), float(int(code) >> 16)) /
+                     float(OSGRT_OCTAHEDRAL_NORMAL_SCALE),
+                 vec2(-1.0));
+    vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+    if (n.z < 0.0)
+        n.xy = (vec2(1.0) - abs(e.yx)) * vec2(e.x >= 0.0 ? 1.0 : -1.0, e.y >= 0.0 ? 1.0 : -1.0);
+    return normalize(n);
 }
 
 bool osgrt_baldwinWeberLayout()
@@ -396,6 +449,9 @@ void fetchBaldwinWeberRows(int index, out vec4 row0, out vec4 row1, out vec4 row
 /// is (the BVH reorders them), in either layout.
 int fetchTriangleSource(int index)
 {
+    if (osgrt_sharedVertexLayout())
+        return floatBitsToInt(
+            texelFetch(osgrt_trianglePositions, index * OSGRT_SHARED_VERTEX_SLOTS_PER_TRIANGLE).w);
     if (osgrt_baldwinWeberLayout())
     {
         int slot = index * OSGRT_BALDWIN_WEBER_SLOTS_PER_TRIANGLE + 3;
@@ -499,9 +555,16 @@ vec3 fetchTriangleGeometricNormal(int index, SceneInstance instance)
     return normalize(cross(position1 - position0, position2 - position0));
 }
 
-/// Unit normal of vertex `vertex` (0..2) of triangle `triangle`.
+/// Unit normal of vertex `vertex` (0..2) of triangle `triangle` (zero where the model's is).
 vec3 fetchVertexNormal(int triangle, int vertex)
 {
+    if (osgrt_sharedVertexLayout())
+    {
+        ivec4 corners = floatBitsToInt(
+            texelFetch(osgrt_trianglePositions, triangle * OSGRT_SHARED_VERTEX_SLOTS_PER_TRIANGLE));
+        vec4 record = texelFetch(osgrt_trianglePositions, corners[vertex]);
+        return decodeOctahedralNormal(floatBitsToUint(record.w));
+    }
     return texelFetch(osgrt_triangleNormals, triangle * OSGRT_SLOTS_PER_TRIANGLE + vertex).xyz;
 }
 

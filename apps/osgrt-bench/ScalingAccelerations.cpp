@@ -54,8 +54,10 @@ std::vector<ScalingAcceleration> scalingAccelerations()
             for (TracerSpeedUp speedUp : allTracerSpeedUps())
             {
                 const std::string off = tracerSpeedUpName(speedUp);
-                accels.push_back({name + "-without-" + off, "accel=" + name + " disable=" + off,
-                                  &bvhBytes, &bvhBuild});
+                accels.push_back(
+                    {name + "-without-" + off, "accel=" + name + " disable=" + off, &bvhBytes,
+                     &bvhBuild,
+                     triangleLayoutFor(false, speedUp == TracerSpeedUp::SharedVertices)});
             }
     }
     return accels;

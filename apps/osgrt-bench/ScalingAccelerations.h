@@ -2,6 +2,7 @@
 #define OSGRT_BENCH_SCALINGACCELERATIONS_H
 
 #include "pack/PackStats.h"
+#include "pack/TriangleLayout.h"
 
 #include <string>
 #include <vector>
@@ -18,6 +19,9 @@ struct ScalingAcceleration
     double (*packedBytesPerTriangle)(const PackStats& stats);
     /// The plugin's build time of this structure; -1 when it builds none.
     double (*buildMilliseconds)(const PackStats& stats);
+    /// How the plugin packs the triangles under `option` (disable=shared-vertices changes it),
+    /// so that the bytes come from the packing the render uses.
+    TriangleLayout triangleLayout = TriangleLayout::SharedVertices;
 };
 
 /// Every structure the plugin offers, in allAccelerationStructures()' order; after bvh, bvh with

@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 namespace osgrt::bench
@@ -91,10 +92,14 @@ public:
         const SceneLoadResult loaded = loadScene(file, "");
         if (loaded.status != SceneLoadStatus::Loaded) return fail(loaded.error);
         const CollectedScene collected = collectScene(*loaded.scene);
-        PackedScene packed;
+        // Packed in each triangle layout a row renders with, for its bytes and build time.
+        std::map<TriangleLayout, PackedScene> packings;
         std::string error;
-        if (!packScene(collected, packingTexelLimit, packed, error))
-            return fail("'" + file + "': " + error);
+        for (const ScalingAcceleration& accel : scalingAccelerations())
+            if (packings.count(accel.triangleLayout) == 0 &&
+                !packScene(collected, packingTexelLimit, packings[accel.triangleLayout], error,
+                           accel.triangleLayout))
+                return fail("'" + file + "': " + error);
 
 #if OSGRT_BENCH_HAS_EMBREE
         const anchor::EmbreeScene embree(collected);
@@ -115,8 +120,9 @@ public:
         bool ok = true;
         for (Measured& m : measured)
         {
-            m.row.packedBytesPerTriangle = m.accel.packedBytesPerTriangle(packed.stats);
-            m.row.bvhBuildMs = m.accel.buildMilliseconds(packed.stats);
+            const PackStats& stats = packings[m.accel.triangleLayout].stats;
+            m.row.packedBytesPerTriangle = m.accel.packedBytesPerTriangle(stats);
+            m.row.bvhBuildMs = m.accel.buildMilliseconds(stats);
             // This structure's own first reflection rays at its image size, once: the rays
             // are the same whichever structure casts them, the first hits should be too.
             m.ok = readRays(file + ".raytrace", m.accel, m.row.width, m.row.height, m.gpu) &&

@@ -55,11 +55,18 @@ void setDebugOutputState(osg::StateSet& state, DebugOutput output)
     if (output == DebugOutput::TraversalCounts) state.setDefine(traversalCountersDefine);
 }
 
-/// Each disabled speed-up's define: OSG compiles the program variant that lacks it.
-void setDisabledSpeedUps(osg::StateSet& state, const std::vector<TracerSpeedUp>& disabled)
+/// Each disabled speed-up's define: OSG compiles the program variant that lacks it. The
+/// shared-vertex define follows the packed layout, not the option: the hot path reads a
+/// triangle's vertices as the define says (shaders/scene_layout.glsl, fetchTriangle), so it must
+/// say what the packer wrote (the pseudo-loader packs as the option says; other callers may
+/// pack either way).
+void setDisabledSpeedUps(osg::StateSet& state, const std::vector<TracerSpeedUp>& disabled,
+                         TriangleLayout packedLayout)
 {
     for (TracerSpeedUp speedUp : disabled)
-        state.setDefine(glslDisableDefine(speedUp));
+        if (speedUp != TracerSpeedUp::SharedVertices) state.setDefine(glslDisableDefine(speedUp));
+    if (packedLayout == TriangleLayout::Vertices)
+        state.setDefine(glslDisableDefine(TracerSpeedUp::SharedVertices));
 }
 
 } // namespace
@@ -106,7 +113,7 @@ RaytraceGraph buildRaytraceGraph(osg::Node& model, const CollectedScene& collect
         state->addUniform(control);
     }
     setDebugOutputState(*state, options.debug);
-    setDisabledSpeedUps(*state, options.disabled);
+    setDisabledSpeedUps(*state, options.disabled, packed.triangleLayout);
     osg::ref_ptr<osg::Uniform> background =
         new osg::Uniform(uniformName::backgroundColor, defaultClearColor);
     background->setDataVariance(osg::Object::DYNAMIC);

@@ -17,10 +17,12 @@ add_library(osgrt_pack STATIC
   ImageToRGBA8.cpp
   LayoutWriters.cpp
   MaterialTable.cpp
+  OctahedralNormal.cpp
   PackStats.cpp
   PackedScene.cpp
   ScenePacker.cpp
   ScenePlan.cpp
+  SharedVertexTable.cpp
   TextureBufferLimit.cpp
   TextureTable.cpp)
 add_library(osgRaytrace::pack ALIAS osgrt_pack)

@@ -44,6 +44,19 @@ void writeBaldwinWeberRows(const std::vector<osg::Vec3f>& storedPositions, std::
     out.setInts(slot + 3, drawableIndex, std::int32_t(triangle), 0, 0);
 }
 
+/// The shared-vertex layout's vertex records, from slot `firstSlot` (after the triangles').
+void writeSharedVertexRecords(const SharedVertexTable& shared, std::size_t firstSlot,
+                              float* positions)
+{
+    FloatSlotWriter out(positions + 4 * firstSlot);
+    for (std::size_t k = 0; k < shared.positions.size(); ++k)
+    {
+        const osg::Vec3f& p = shared.positions[k];
+        out.set(k * layout::sharedVertexSlotsPerVertex, p.x(), p.y(), p.z(),
+                intBitsToFloat(std::int32_t(shared.normals[k])));
+    }
+}
+
 } // namespace
 
 void writeLights(const CollectedScene& scene, const osg::Vec3d& origin, float* records)
@@ -129,7 +142,7 @@ void writeTextureDirectory(const TextureTable& table, float* records)
 }
 
 void writeVertices(const CollectedScene& scene, const ScenePlan& plan, const BottomLevel& bottom,
-                   PackedScene& packed)
+                   const SharedVertexTable& shared, PackedScene& packed)
 {
     float* positions = floats(packed.buffer(PackedBufferId::trianglePositions));
     float* normals = floats(packed.buffer(PackedBufferId::triangleNormals));
@@ -137,6 +150,8 @@ void writeVertices(const CollectedScene& scene, const ScenePlan& plan, const Bot
     float* colors = floats(packed.buffer(PackedBufferId::vertexColors));
     packed.triangleSource.assign(plan.triangles, 0);
     const bool rows = plan.triangleLayout == TriangleLayout::BaldwinWeberRows;
+    const bool sharedVertices = plan.triangleLayout == TriangleLayout::SharedVertices;
+    if (sharedVertices) writeSharedVertexRecords(shared, plan.triangles, positions);
     for (std::size_t g = 0; g < plan.geometries.size(); ++g)
     {
         const GeometryPlan& geometry = plan.geometries[g];
@@ -147,7 +162,9 @@ void writeVertices(const CollectedScene& scene, const ScenePlan& plan, const Bot
         const std::size_t first = std::size_t(geometry.firstTriangle);
         const std::size_t positionSlots = positionSlotsPerTriangle(plan.triangleLayout);
         FloatSlotWriter positionOut(positions + 4 * positionSlots * first);
-        FloatSlotWriter normalOut(normals + 4 * layout::slotsPerTriangle * first);
+        // The shared-vertex layout writes no normals here (its buffer is one padding slot).
+        FloatSlotWriter normalOut(sharedVertices ? normals
+                                                 : normals + 4 * layout::slotsPerTriangle * first);
         for (std::size_t t = 0; t < geometry.triangleCount; ++t)
         {
             const std::size_t source = std::size_t(stored.bvh.order[t]);
@@ -155,11 +172,20 @@ void writeVertices(const CollectedScene& scene, const ScenePlan& plan, const Bot
             if (rows)
                 writeBaldwinWeberRows(stored.positions, source, ownerIndex, positionSlots * t,
                                       positionOut);
+            if (sharedVertices)
+            {
+                // Vertex slots are absolute: the vertex records follow the triangles' slots.
+                const std::uint32_t* corners = &shared.corners[3 * (first + t)];
+                const auto slotOf = [&plan](std::uint32_t vertex)
+                { return std::int32_t(plan.triangles + vertex); };
+                positionOut.setInts(t, slotOf(corners[0]), slotOf(corners[1]), slotOf(corners[2]),
+                                    std::int32_t(source));
+            }
             for (std::size_t v = 0; v < 3; ++v)
             {
                 const std::size_t in = 3 * source + v;
                 const std::size_t out = 3 * t + v;
-                if (!rows)
+                if (!rows && !sharedVertices)
                 {
                     const osg::Vec3f& p = stored.positions[in];
                     // w: the owner on vertex 0, the collected triangle index on vertex 1.
@@ -167,8 +193,11 @@ void writeVertices(const CollectedScene& scene, const ScenePlan& plan, const Bot
                         v == 0 ? owner : (v == 1 ? intBitsToFloat(std::int32_t(source)) : 0.f);
                     positionOut.set(out, p.x(), p.y(), p.z(), w);
                 }
-                const osg::Vec3f& n = stored.normals[in];
-                normalOut.set(out, n.x(), n.y(), n.z(), 0.f);
+                if (!sharedVertices)
+                {
+                    const osg::Vec3f& n = stored.normals[in];
+                    normalOut.set(out, n.x(), n.y(), n.z(), 0.f);
+                }
                 if (geometry.texCoordOffset >= 0)
                 {
                     // Texcoord j fills floats 2j and 2j+1: two per slot, as the layout says.

@@ -6,6 +6,7 @@
 #include "collect/CollectedScene.h"
 #include "pack/PackedScene.h"
 #include "pack/ScenePlan.h"
+#include "pack/SharedVertexTable.h"
 
 namespace osgrt
 {
@@ -18,11 +19,13 @@ void writeLights(const CollectedScene& scene, const osg::Vec3d& origin, float* r
 void writeMaterials(const MaterialTable& table, float* records);
 void writeDrawables(const CollectedScene& scene, const ScenePlan& plan, float* records);
 void writeTextureDirectory(const TextureTable& table, float* records);
-/// Positions (or the Baldwin-Weber rows, as plan.triangleLayout says), normals (as BottomLevel
-/// stored them), texcoords and colours of every geometry, in its BVH's leaf order, into the four
-/// vertex buffers of `packed`; fills packed.triangleSource.
+/// Positions (or the Baldwin-Weber rows, or the shared vertices' indices and records, as
+/// plan.triangleLayout says), normals (as BottomLevel stored them, or encoded in the shared
+/// vertices), texcoords and colours of every geometry, in its BVH's leaf order, into the four
+/// vertex buffers of `packed`; fills packed.triangleSource. `shared` is shareVertices(bottom) for
+/// the shared-vertex layout and unused otherwise.
 void writeVertices(const CollectedScene& scene, const ScenePlan& plan, const BottomLevel& bottom,
-                   PackedScene& packed);
+                   const SharedVertexTable& shared, PackedScene& packed);
 /// Every geometry's BVH nodes into osgrt_bvhNodes.
 void writeBottomLevel(const ScenePlan& plan, const BottomLevel& bottom, PackedBuffer& nodes);
 /// The instance records and the top-level nodes into osgrt_instances (slots 0 ..

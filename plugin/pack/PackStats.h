@@ -31,8 +31,11 @@ struct PackStats
     unsigned int textureImages = 0;
     unsigned int texturesRejected = 0;
     std::size_t texels = 0;
-    /// What the positions buffer holds; it sets its bytes per triangle (48 or 64).
+    /// What the positions buffer holds; it sets its bytes per triangle (48, 64, or 16 plus the
+    /// shared vertices' 16 each).
     TriangleLayout triangleLayout = TriangleLayout::Vertices;
+    /// Distinct vertices stored by the shared-vertex layout (0 in the others).
+    unsigned int sharedVertices = 0;
 
     /// The eight buffers' texels, bytes and contents (sizePackedBuffers in ScenePlan.h).
     PackedBufferSizes buffers;

@@ -26,12 +26,23 @@ constexpr int slotsPerTriangle = 3;
 constexpr int texCoordsPerSlot = 2;
 /// osgrt_trianglePositions in the Baldwin-Weber layout: three rows and the drawable index.
 constexpr int baldwinWeberSlotsPerTriangle = 4;
+/// osgrt_trianglePositions in the shared-vertex layout: one slot per triangle naming its three
+/// vertex slots, then one slot per distinct vertex (position and octahedral normal).
+constexpr int sharedVertexSlotsPerTriangle = 1;
+constexpr int sharedVertexSlotsPerVertex = 1;
+
+/// Octahedral normals (pack/OctahedralNormal.h): each coordinate a 16-bit signed integer in
+/// [-octahedralNormalScale, octahedralNormalScale]; the code with both halves -32768, which the
+/// encoder never writes, stands for the zero normal.
+constexpr int octahedralNormalScale = 32767;
+constexpr int octahedralZeroNormal = int(0x80008000u - 0x100000000ll);
 
 /// Values of the osgrt_triangleLayout uniform: what osgrt_trianglePositions holds.
 namespace triangleLayout
 {
 constexpr int vertices = 0;
 constexpr int baldwinWeberRows = 1;
+constexpr int sharedVertices = 2;
 } // namespace triangleLayout
 
 constexpr int bvhNodeSlots = 2;

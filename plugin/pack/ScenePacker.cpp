@@ -6,6 +6,7 @@
 #include "pack/LayoutWriters.h"
 #include "pack/SceneLayout.h"
 #include "pack/ScenePlan.h"
+#include "pack/SharedVertexTable.h"
 #include "pack/TextureBufferLimit.h"
 
 #include <osg/BufferObject>
@@ -62,7 +63,8 @@ PackedBuffer allocateBuffer(PackedBufferId id, const PackedBufferSize& size)
 }
 
 void fillStats(const CollectedScene& scene, const ScenePlan& plan, const BottomLevel& bottom,
-               const InstanceTable& table, const PackedBufferSizes& sizes, PackStats& stats)
+               const InstanceTable& table, const PackedBufferSizes& sizes,
+               std::size_t sharedVertexCount, PackStats& stats)
 {
     stats.drawables = unsigned(scene.drawables.size());
     stats.triangles = unsigned(plan.triangles);
@@ -77,6 +79,7 @@ void fillStats(const CollectedScene& scene, const ScenePlan& plan, const BottomL
     stats.texturesRejected = plan.texturesRejected;
     stats.texels = plan.textures.texelCount();
     stats.triangleLayout = plan.triangleLayout;
+    stats.sharedVertices = unsigned(sharedVertexCount);
 
     stats.buffers = sizes;
     // The record blocks within osgrt_sceneRecords, from where the plan placed them.
@@ -118,8 +121,13 @@ bool packScene(const CollectedScene& scene, GLint maxTextureBufferTexels, Packed
     const std::chrono::duration<double, std::milli> buildTime =
         std::chrono::steady_clock::now() - buildStart;
 
+    // The vertices are shared before sizing: the vertex count decides the buffer's size.
+    const SharedVertexTable sharedVertices = plan.triangleLayout == TriangleLayout::SharedVertices
+                                                 ? shareVertices(bottom)
+                                                 : SharedVertexTable();
     const PackedBufferSizes sizes =
-        sizePackedBuffers(scene, plan, bottom.nodeCount, table.topLevel().nodes.size());
+        sizePackedBuffers(scene, plan, bottom.nodeCount, table.topLevel().nodes.size(),
+                          sharedVertices.positions.size());
     std::vector<TextureBufferRequirement> requirements;
     for (PackedBufferId id : packedBufferIds())
         requirements.push_back(textureBufferRequirement(id, sizes[index(id)]));
@@ -135,7 +143,7 @@ bool packScene(const CollectedScene& scene, GLint maxTextureBufferTexels, Packed
     writeMaterials(plan.materials, records + 4 * plan.materialRecordsStart);
     writeDrawables(scene, plan, records + 4 * plan.drawableRecordsStart);
     writeTextureDirectory(plan.textures, records + 4 * plan.textureRecordsStart);
-    writeVertices(scene, plan, bottom, result);
+    writeVertices(scene, plan, bottom, sharedVertices, result);
     writeTexels(plan.textures, result.buffer(PackedBufferId::textureTexels));
     writeBottomLevel(plan, bottom, result.buffer(PackedBufferId::bvhNodes));
     result.topLevelNodesStart = int(scene.drawables.size()) * layout::instanceSlots;
@@ -157,7 +165,7 @@ bool packScene(const CollectedScene& scene, GLint maxTextureBufferTexels, Packed
         result.drawableMaterial.push_back(entry.materialIndex);
         result.drawableTexture.push_back(entry.textureIndex);
     }
-    fillStats(scene, plan, bottom, table, sizes, result.stats);
+    fillStats(scene, plan, bottom, table, sizes, sharedVertices.positions.size(), result.stats);
     result.stats.bvhBuildMilliseconds = buildTime.count();
     result.bvhTraversalDepth = std::max(0, table.topLevel().depth) + std::max(0, bottom.maxDepth);
     result.instanceTable = std::move(table);

@@ -29,10 +29,11 @@ namespace osgrt
 /// packing fails, `error` names the buffer, the texels needed and the maximum, and `packed` is left
 /// unchanged.
 ///
-/// `triangleLayout` chooses what osgrt_trianglePositions holds: the vertices (read by the
-/// barycentric, geometric, Moller-Trumbore and watertight tests) or the Baldwin-Weber rows.
+/// `triangleLayout` chooses what osgrt_trianglePositions holds (TriangleLayout.h): the shared
+/// vertices (the default) or one copy of the vertices per triangle, both read by the barycentric,
+/// geometric, Moller-Trumbore and watertight tests, or the Baldwin-Weber rows.
 bool packScene(const CollectedScene& scene, GLint maxTextureBufferTexels, PackedScene& packed,
-               std::string& error, TriangleLayout triangleLayout = TriangleLayout::Vertices);
+               std::string& error, TriangleLayout triangleLayout = TriangleLayout::SharedVertices);
 
 } // namespace osgrt
 

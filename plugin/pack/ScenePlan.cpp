@@ -104,7 +104,8 @@ ScenePlan planScene(const CollectedScene& scene, TriangleLayout triangleLayout)
 }
 
 PackedBufferSizes sizePackedBuffers(const CollectedScene& scene, const ScenePlan& plan,
-                                    std::size_t bottomLevelNodes, std::size_t topLevelNodes)
+                                    std::size_t bottomLevelNodes, std::size_t topLevelNodes,
+                                    std::size_t sharedVertices)
 {
     PackedBufferSizes sizes;
     // Each buffer's data in texels, and its bytes unless they differ from texels times the
@@ -122,13 +123,28 @@ PackedBufferSizes sizePackedBuffers(const CollectedScene& scene, const ScenePlan
             std::to_string(plan.materials.materials().size()) + " materials, " +
             std::to_string(scene.drawables.size()) + " drawables, " +
             std::to_string(plan.textures.textures().size()) + " textures");
-    set(PackedBufferId::trianglePositions,
-        plan.triangles * std::size_t(positionSlotsPerTriangle(plan.triangleLayout)),
-        (plan.triangleLayout == TriangleLayout::BaldwinWeberRows ? "Baldwin-Weber rows of "
-                                                                 : "vertex positions of ") +
-            triangles);
-    set(PackedBufferId::triangleNormals, plan.triangles * layout::slotsPerTriangle,
-        "vertex normals of " + triangles);
+    const std::size_t triangleSlots =
+        plan.triangles * std::size_t(positionSlotsPerTriangle(plan.triangleLayout));
+    switch (plan.triangleLayout)
+    {
+    case TriangleLayout::SharedVertices:
+        set(PackedBufferId::trianglePositions,
+            triangleSlots + sharedVertices * layout::sharedVertexSlotsPerVertex,
+            "vertex indices of " + triangles + " and " + std::to_string(sharedVertices) +
+                " shared vertices with normals");
+        break;
+    case TriangleLayout::BaldwinWeberRows:
+        set(PackedBufferId::trianglePositions, triangleSlots, "Baldwin-Weber rows of " + triangles);
+        break;
+    case TriangleLayout::Vertices:
+        set(PackedBufferId::trianglePositions, triangleSlots, "vertex positions of " + triangles);
+        break;
+    }
+    if (hasNormalBuffer(plan.triangleLayout))
+        set(PackedBufferId::triangleNormals, plan.triangles * layout::slotsPerTriangle,
+            "vertex normals of " + triangles);
+    else
+        set(PackedBufferId::triangleNormals, 0, "no normals (the shared vertices hold them)");
     set(PackedBufferId::vertexTexCoords,
         (plan.texCoords + layout::texCoordsPerSlot - 1) / layout::texCoordsPerSlot,
         "texcoords of " + std::to_string(plan.texturedTriangles) + " textured triangles");

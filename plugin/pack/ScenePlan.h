@@ -62,9 +62,11 @@ ScenePlan planScene(const CollectedScene& scene, TriangleLayout triangleLayout);
 
 /// Texels, bytes and contents of each of the eight buffers (PackedBufferTable.h), the one place
 /// they are computed: for the GL_MAX_TEXTURE_BUFFER_SIZE check, the allocation and the stats.
-/// The BVH's two buffers need its node counts.
+/// The BVH's two buffers need its node counts, the shared-vertex layout its vertex count
+/// (SharedVertexTable.h; 0 for the other layouts).
 PackedBufferSizes sizePackedBuffers(const CollectedScene& scene, const ScenePlan& plan,
-                                    std::size_t bottomLevelNodes, std::size_t topLevelNodes);
+                                    std::size_t bottomLevelNodes, std::size_t topLevelNodes,
+                                    std::size_t sharedVertices);
 
 } // namespace osgrt
 

@@ -21,6 +21,7 @@ set(pack_tests
   images_convert_to_rgba8_or_are_rejected
   pack_stats_count_bytes_per_block
   baldwin_weber_layout_decodes_to_collected_triangles
+  shared_vertices_store_each_vertex_once
   layout_constants_match_glsl
   shader_sources_embedded_overridable_and_included)
 
@@ -29,6 +30,9 @@ foreach(test IN LISTS pack_tests)
   target_link_libraries(pack_${test} PRIVATE osgrt_pack_test_support)
   osgrt_add_test(NAME pack.${test} COMMAND pack_${test} LABELS pack TIMEOUT 120)
 endforeach()
+
+# The scaling scene's grid is the shared-vertex test's known vertex count.
+target_link_libraries(pack_shared_vertices_store_each_vertex_once PRIVATE osgrt_scene_building)
 
 # The layout test sees a hand-written constant or sampler, an undeclared name and a wrong record
 # heading (the shaders broken through OSGRT_SHADER_DIR; ';' is \x3b to CMake's lists).

@@ -1,5 +1,7 @@
 #include "SceneLayoutDecoder.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace osgrt_test
@@ -116,12 +118,47 @@ DecodedTexture SceneLayoutDecoder::texture(int index) const
     return texture;
 }
 
-// Positions and normals: slot 3 t + v.
+// Positions and normals: slot 3 t + v; in the shared-vertex layout (triangleLayout 2) slot t
+// names the three vertex slots, each xyz = position, w = octahedral normal.
 osg::Vec3 SceneLayoutDecoder::position(int triangle, int vertex) const
 {
-    const float* f =
-        slotOf(_packed.buffer(osgrt::PackedBufferId::trianglePositions), 3 * triangle + vertex);
+    const int slot = _packed.triangleLayout == osgrt::TriangleLayout::SharedVertices
+                         ? sharedVertexSlot(triangle, vertex)
+                         : 3 * triangle + vertex;
+    const float* f = slotOf(_packed.buffer(osgrt::PackedBufferId::trianglePositions), slot);
     return osg::Vec3(f[0], f[1], f[2]);
+}
+
+std::int32_t SceneLayoutDecoder::sharedVertexSlot(int triangle, int vertex) const
+{
+    return bits(slotOf(_packed.buffer(osgrt::PackedBufferId::trianglePositions), triangle)[vertex]);
+}
+
+std::int32_t SceneLayoutDecoder::sharedSourceTriangle(int triangle) const
+{
+    return bits(slotOf(_packed.buffer(osgrt::PackedBufferId::trianglePositions), triangle)[3]);
+}
+
+std::uint32_t SceneLayoutDecoder::sharedNormalCode(int slot) const
+{
+    return std::uint32_t(
+        bits(slotOf(_packed.buffer(osgrt::PackedBufferId::trianglePositions), slot)[3]));
+}
+
+// x in the low, y in the high 16 bits, signed, scale 32767; both -32768: the zero normal.
+osg::Vec3 SceneLayoutDecoder::decodeOctahedral(std::uint32_t code)
+{
+    if (code == 0x80008000u) return osg::Vec3(0.f, 0.f, 0.f);
+    const float ex = std::max(-1.f, float(std::int16_t(std::uint16_t(code & 0xffffu))) / 32767.f);
+    const float ey = std::max(-1.f, float(std::int16_t(std::uint16_t(code >> 16))) / 32767.f);
+    osg::Vec3 n(ex, ey, 1.f - std::fabs(ex) - std::fabs(ey));
+    if (n.z() < 0.f)
+    {
+        n.x() = (1.f - std::fabs(ey)) * (ex >= 0.f ? 1.f : -1.f);
+        n.y() = (1.f - std::fabs(ex)) * (ey >= 0.f ? 1.f : -1.f);
+    }
+    n.normalize();
+    return n;
 }
 
 std::int32_t SceneLayoutDecoder::positionW(int triangle, int vertex) const
@@ -147,6 +184,9 @@ DecodedBaldwinWeberTriangle SceneLayoutDecoder::baldwinWeberTriangle(int triangl
 
 osg::Vec4 SceneLayoutDecoder::normal(int triangle, int vertex) const
 {
+    if (_packed.triangleLayout == osgrt::TriangleLayout::SharedVertices)
+        return osg::Vec4(decodeOctahedral(sharedNormalCode(sharedVertexSlot(triangle, vertex))),
+                         0.f);
     return vec4Of(
         slotOf(_packed.buffer(osgrt::PackedBufferId::triangleNormals), 3 * triangle + vertex));
 }

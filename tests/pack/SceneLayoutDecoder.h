@@ -88,11 +88,23 @@ public:
     DecodedDrawable drawable(int index) const;
     DecodedTexture texture(int index) const;
 
-    /// Rebased position of vertex v of triangle t, and the int in its w.
+    /// Rebased position of vertex v of triangle t, in the vertex or the shared-vertex layout
+    /// (as packed.triangleLayout says).
     osg::Vec3 position(int triangle, int vertex) const;
+    /// The int in the w of vertex v of triangle t; the vertex layout only.
     std::int32_t positionW(int triangle, int vertex) const;
+    /// Shared-vertex layout: the absolute slot of vertex v of triangle t, and the int in w of
+    /// the triangle's slot (its collected index).
+    std::int32_t sharedVertexSlot(int triangle, int vertex) const;
+    std::int32_t sharedSourceTriangle(int triangle) const;
+    /// The 32 bits of w of a shared vertex record (the encoded normal).
+    std::uint32_t sharedNormalCode(int slot) const;
+    /// The octahedral decoding that shaders/scene_layout.glsl describes, written from it.
+    static osg::Vec3 decodeOctahedral(std::uint32_t code);
     /// Triangle t in the Baldwin-Weber layout (osgrt_triangleLayout = 1).
     DecodedBaldwinWeberTriangle baldwinWeberTriangle(int triangle) const;
+    /// Normal of vertex v of triangle t (w = 0): osgrt_triangleNormals, or decoded from the
+    /// shared vertex.
     osg::Vec4 normal(int triangle, int vertex) const;
     osg::Vec2 texCoord(const DecodedDrawable& drawable, int triangle, int vertex) const;
     osg::Vec4 color(const DecodedDrawable& drawable, int triangle, int vertex) const;

@@ -74,7 +74,7 @@ int main()
     osgrt::PackedScene vertices;
     osgrt::PackedScene rows;
     std::string error;
-    if (!osgrt::packScene(scene, 1 << 20, vertices, error) ||
+    if (!osgrt::packScene(scene, 1 << 20, vertices, error, osgrt::TriangleLayout::Vertices) ||
         !osgrt::packScene(scene, 1 << 20, rows, error, osgrt::TriangleLayout::BaldwinWeberRows))
     {
         FAIL("packScene failed: " + error);

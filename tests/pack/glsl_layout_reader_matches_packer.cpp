@@ -128,19 +128,24 @@ void addVertexQueries(const osgrt::CollectedScene& scene, const osg::Vec3d& orig
                 const std::size_t k = 3 * t + v;
                 const std::string where = drawable.name + " triangle " + std::to_string(triangle) +
                                           " vertex " + std::to_string(v);
-                list.add(Position, triangle, float(v), 0, rebased(drawable.positions[k], origin, d),
-                         "position of " + where);
+                // w: fetchTriangleSource, the triangle's index within its drawable (each
+                // drawable here is one BVH leaf, which keeps the collected order).
+                list.add(Position, triangle, float(v), 0,
+                         rebased(drawable.positions[k], origin, double(t)), "position of " + where);
+                // The default shared-vertex layout keeps normals as 16-bit octahedral codes:
+                // within 2e-4 of the float normal (0.01 degrees, pack.shared_vertices_*).
                 list.add(Normal, triangle, float(v), 0, asFloats(drawable.normals[k], 0.0),
-                         "normal of " + where);
+                         "normal of " + where, 2e-4);
                 if (drawable.texture.valid())
                 {
                     const osg::Vec4d uv(drawable.texCoords[k].x(), drawable.texCoords[k].y(), 0, 0);
-                    list.add(TexCoord, triangle, float(v), 0, uv, "texcoord of " + where);
-                    list.add(TriangleTexCoords, triangle, float(v), 0, uv,
+                    // b: the drawable, whose record says where its texcoords and colours are.
+                    list.add(TexCoord, triangle, float(v), float(d), uv, "texcoord of " + where);
+                    list.add(TriangleTexCoords, triangle, float(v), float(d), uv,
                              "fetchTriangleTexCoords of " + where);
                 }
                 if (!drawable.colors.empty())
-                    list.add(Color, triangle, float(v), 0, vec4d(drawable.colors[k]),
+                    list.add(Color, triangle, float(v), float(d), vec4d(drawable.colors[k]),
                              "colour of " + where);
             }
     }

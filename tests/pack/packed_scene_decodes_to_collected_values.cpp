@@ -12,6 +12,10 @@
 #include <osg/BoundingBox>
 
 #include <cmath>
+#include <cstdint>
+#include <set>
+#include <tuple>
+#include <utility>
 
 namespace
 {
@@ -106,11 +110,23 @@ void checkDrawablesAndVertices(const osgrt::CollectedScene& scene, const osgrt::
                     std::size_t(3 * packed.triangleSource[std::size_t(triangle)] + v);
                 const osg::Vec3d world = expected.positions[k];
                 CHECK(isRoundedRebase(decoder.position(triangle, v), world, origin));
-                CHECK_EQ(decoder.positionW(triangle, v),
-                         v == 0 ? int(d)
-                                : (v == 1 ? packed.triangleSource[std::size_t(triangle)] : 0));
-                CHECK_NEAR(decoder.normal(triangle, v), osg::Vec4(toFloat(expected.normals[k]), 0),
-                           0.0);
+                if (packed.triangleLayout == osgrt::TriangleLayout::SharedVertices)
+                {
+                    CHECK_EQ(decoder.sharedSourceTriangle(triangle),
+                             packed.triangleSource[std::size_t(triangle)]);
+                    // 16-bit octahedral codes: within 2e-4 of the float normal (0.01
+                    // degrees), far below a visible shading difference.
+                    CHECK_NEAR(decoder.normal(triangle, v),
+                               osg::Vec4(toFloat(expected.normals[k]), 0), 2e-4);
+                }
+                else
+                {
+                    CHECK_EQ(decoder.positionW(triangle, v),
+                             v == 0 ? int(d)
+                                    : (v == 1 ? packed.triangleSource[std::size_t(triangle)] : 0));
+                    CHECK_NEAR(decoder.normal(triangle, v),
+                               osg::Vec4(toFloat(expected.normals[k]), 0), 0.0);
+                }
                 if (expected.texture.valid())
                     CHECK_NEAR(decoder.texCoord(drawable, triangle, v), expected.texCoords[k], 0.0);
                 if (!expected.colors.empty())
@@ -136,18 +152,41 @@ void checkTexture(const SceneLayoutDecoder& decoder, int index, GLenum format, i
             CHECK(decoder.texel(texture, s, t) == osgrt_test::expectedTexel(format, seed, s, t));
 }
 
-} // namespace
-
-int main()
+/// In the shared-vertex layout every triangle names vertex records after the triangles' slots,
+/// and no two records are the same vertex (the packer shares each once).
+void checkSharedVertexSlots(const osgrt::PackedScene& packed, const SceneLayoutDecoder& decoder)
 {
-    const osgrt::CollectedScene scene = osgrt_test::makeMixedScene();
+    const int slots = int(packed.buffer(osgrt::PackedBufferId::trianglePositions).slotCount);
+    std::set<std::pair<std::tuple<float, float, float>, std::uint32_t>> distinct;
+    for (int slot = packed.triangleCount; slot < slots; ++slot)
+    {
+        const float* f =
+            reinterpret_cast<const float*>(
+                packed.buffer(osgrt::PackedBufferId::trianglePositions).image->data()) +
+            4 * slot;
+        distinct.insert({{f[0], f[1], f[2]}, decoder.sharedNormalCode(slot)});
+    }
+    CHECK_EQ(int(distinct.size()), slots - packed.triangleCount);
+    // (The mixed scene's drawables share no corner: each vertex is named once.)
+    CHECK(slots - packed.triangleCount <= 3 * packed.triangleCount);
+    for (int t = 0; t < packed.triangleCount; ++t)
+        for (int v = 0; v < 3; ++v)
+        {
+            CHECK(decoder.sharedVertexSlot(t, v) >= packed.triangleCount);
+            CHECK(decoder.sharedVertexSlot(t, v) < slots);
+        }
+}
+
+void checkLayout(const osgrt::CollectedScene& scene, osgrt::TriangleLayout layout)
+{
     osgrt::PackedScene packed;
     std::string error;
-    if (!osgrt::packScene(scene, 1 << 20, packed, error))
+    if (!osgrt::packScene(scene, 1 << 20, packed, error, layout))
     {
         FAIL("packScene failed: " + error);
-        return osgrt_test::finishChecks("packed_scene_decodes_to_collected_values");
+        return;
     }
+    CHECK(packed.triangleLayout == layout);
 
     CHECK_EQ(packed.lightCount, 2);
     CHECK_EQ(packed.drawableCount, 6);
@@ -178,5 +217,15 @@ int main()
     checkTexture(decoder, 1, GL_LUMINANCE_ALPHA, 2, 2, 2, GL_MIRRORED_REPEAT, GL_NEAREST);
     CHECK_EQ(decoder.texture(0).texelOffset, 0);
     CHECK_EQ(decoder.texture(1).texelOffset, 12);
+    if (layout == osgrt::TriangleLayout::SharedVertices) checkSharedVertexSlots(packed, decoder);
+}
+
+} // namespace
+
+int main()
+{
+    const osgrt::CollectedScene scene = osgrt_test::makeMixedScene();
+    checkLayout(scene, osgrt::TriangleLayout::SharedVertices);
+    checkLayout(scene, osgrt::TriangleLayout::Vertices);
     return osgrt_test::finishChecks("packed_scene_decodes_to_collected_values");
 }

@@ -23,14 +23,14 @@ bool contains(const std::string& text, const std::string& part)
 int main()
 {
     const osgrt::CollectedScene scene = osgrt_test::makeMixedScene();
-    // 14 triangles: 42 slots of positions and of normals; the records are 68 slots, the
-    // texels 12 + 4 = 16; the instances 6 records of 8 slots and 11 top-level nodes of 2: 70,
-    // the largest buffer.
+    // The vertex layout, 14 triangles: 42 slots of positions and of normals; the records are 68
+    // slots, the texels 12 + 4 = 16; the instances 6 records of 8 slots and 11 top-level nodes of
+    // 2: 70, the largest buffer.
     {
         osgrt::PackedScene packed;
         packed.triangleCount = -7; // must survive a failed packScene
         std::string error;
-        CHECK(!osgrt::packScene(scene, 41, packed, error));
+        CHECK(!osgrt::packScene(scene, 41, packed, error, osgrt::TriangleLayout::Vertices));
         CHECK(contains(error, "buffer texture osgrt_sceneRecords"));
         CHECK(contains(error, "osgrt_trianglePositions (vertex positions of 14 triangles) needs "
                               "42 texels (672 bytes) but GL_MAX_TEXTURE_BUFFER_SIZE is 41 texels"));
@@ -44,7 +44,7 @@ int main()
     {
         osgrt::PackedScene packed;
         std::string error;
-        CHECK(!osgrt::packScene(scene, 67, packed, error));
+        CHECK(!osgrt::packScene(scene, 67, packed, error, osgrt::TriangleLayout::Vertices));
         CHECK(contains(error, "osgrt_sceneRecords"));
         CHECK(contains(error, "needs 68 texels (1088 bytes) but GL_MAX_TEXTURE_BUFFER_SIZE is 67"));
         CHECK(error.find("osgrt_trianglePositions") == std::string::npos);
@@ -52,7 +52,7 @@ int main()
     {
         osgrt::PackedScene packed;
         std::string error;
-        CHECK(!osgrt::packScene(scene, 69, packed, error));
+        CHECK(!osgrt::packScene(scene, 69, packed, error, osgrt::TriangleLayout::Vertices));
         CHECK(contains(error, "osgrt_instances (6 instances and 11 top-level BVH nodes) needs 70 "
                               "texels (1120 bytes) but GL_MAX_TEXTURE_BUFFER_SIZE is 69"));
         CHECK(error.find("osgrt_sceneRecords") == std::string::npos);
@@ -60,7 +60,7 @@ int main()
     {
         osgrt::PackedScene packed;
         std::string error;
-        CHECK(osgrt::packScene(scene, 70, packed, error));
+        CHECK(osgrt::packScene(scene, 70, packed, error, osgrt::TriangleLayout::Vertices));
         CHECK(error.empty());
         CHECK_EQ(packed.buffer(osgrt::PackedBufferId::sceneRecords).slotCount, 68u);
         CHECK_EQ(packed.buffer(osgrt::PackedBufferId::instances).slotCount, 70u);
@@ -84,7 +84,7 @@ int main()
     {
         osgrt::PackedScene packed;
         std::string error;
-        CHECK(!osgrt::packScene(scene, 0, packed, error));
+        CHECK(!osgrt::packScene(scene, 0, packed, error, osgrt::TriangleLayout::Vertices));
         CHECK(contains(error, "GL_MAX_TEXTURE_BUFFER_SIZE of 0 texels is not a usable limit"));
     }
     return osgrt_test::finishChecks("texture_buffer_limit_fails_with_sizes");

@@ -187,6 +187,23 @@ osgrt_add_mutation_test(NAME mutation.raytrace_sixteen_textures.texture_index_mo
   REJECT "covers too little of the mirror \\(ref\\)"
   COMMAND ${command} NEEDS_FORK TIMEOUT 600)
 
+osgrt_add_test(NAME raytrace_triangle_layouts_render_alike
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/triangle_layouts_render_alike.sh"
+          $<TARGET_FILE:osgrt-render> $<TARGET_FILE:osgrt-reference>
+          $<TARGET_FILE:osgrt-diff> "${scenes}"
+  NEEDS_FORK LABELS raytrace TIMEOUT 600)
+
+# The octahedral normals' x coordinate decoded at half its size: every normal off the yz plane
+# turns, and the shading of the curved surfaces the mirrors show with it.
+osgrt_add_mutation_test(NAME mutation.raytrace_triangle_layouts.octahedral_x_halved
+  SHADER scene_layout.glsl "s/int(code << 16u) >> 16)/int(code << 16u) >> 17)/"
+  EXPECT "^FAIL: (box|curved)-shared, mirrors: "
+  REJECT "^FAIL: (box|curved)-per-triangle"
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/triangle_layouts_render_alike.sh"
+          $<TARGET_FILE:osgrt-render> $<TARGET_FILE:osgrt-reference>
+          $<TARGET_FILE:osgrt-diff> "${scenes}"
+  NEEDS_FORK TIMEOUT 600)
+
 osgrt_add_test(NAME raytrace_acceleration_structures_agree
   COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/acceleration_structures_agree.sh"
           $<TARGET_FILE:osgrt-render> $<TARGET_FILE:osgrt-reference>

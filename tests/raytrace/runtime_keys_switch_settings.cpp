@@ -92,7 +92,8 @@ int main(int argc, char** argv)
     expect(uniformValue(*root, "osgrt_renderMode") == 0, "starts in fixed-reflective (0)");
     expect(uniformValue(*root, "osgrt_maxDepth") == 2, "starts at depth 2");
     expect(uniformValue(*root, "osgrt_intersectionMethod") == 3, "starts watertight (3)");
-    expect(uniformValue(*root, "osgrt_triangleLayout") == 0, "packed with the vertex layout (0)");
+    expect(uniformValue(*root, "osgrt_triangleLayout") == 2,
+           "packed with the shared-vertex layout (2)");
 
     press('r');
     expect(viewer->getEventHandlers().size() == 1, "the handler joined the view's handlers");

@@ -120,13 +120,18 @@ public:
         return result;
     }
 
-    /// The three stored-frame vertices of packed triangle `index` (vertex layout).
+    /// The three stored-frame vertices of packed triangle `index` (shared-vertex or vertex
+    /// layout).
     void triangle(int index, osg::Vec3d vertices[3]) const
     {
+        const bool shared = _packed.triangleLayout == osgrt::TriangleLayout::SharedVertices;
+        const osg::Vec4f corners = slot(osgrt::PackedBufferId::trianglePositions,
+                                        index * osgrt::layout::sharedVertexSlotsPerTriangle);
         for (int v = 0; v < 3; ++v)
         {
-            const osg::Vec4f p = slot(osgrt::PackedBufferId::trianglePositions,
-                                      index * osgrt::layout::slotsPerTriangle + v);
+            const osg::Vec4f p =
+                slot(osgrt::PackedBufferId::trianglePositions,
+                     shared ? bits(corners[v]) : index * osgrt::layout::slotsPerTriangle + v);
             vertices[v] = osg::Vec3d(p.x(), p.y(), p.z());
         }
     }
@@ -409,7 +414,12 @@ int main(int argc, char** argv)
     }
     const osgrt::CollectedScene collected = osgrt::collectScene(*model, osgrt::CollectOptions());
     osgrt::PackedScene packed;
-    if (!osgrt::packScene(collected, packingTexelLimit, packed, error))
+    // Packed as the pseudo-loader packs for these options (its triangle layout).
+    const bool sharedVertices = std::find(disabled.begin(), disabled.end(),
+                                          osgrt::TracerSpeedUp::SharedVertices) == disabled.end();
+    if (!osgrt::packScene(collected, packingTexelLimit, packed, error,
+                          osgrt::triangleLayoutFor(osgrt::readsPrecomputedRows(settings.method),
+                                                   !sharedVertices)))
     {
         std::cerr << scene << ": " << error << std::endl;
         return 1;

@@ -80,12 +80,12 @@ vec4 answer(vec4 query)
     {
         SceneTriangle t = fetchTriangle(index);
         vec3 p = a == 0 ? t.position0 : (a == 1 ? t.position1 : t.position2);
-        return vec4(p, t.drawableIndex);
+        return vec4(p, float(fetchTriangleSource(index)));
     }
     if (kind == QUERY_NORMAL) return vec4(fetchVertexNormal(index, a), 0.0);
     if (kind == QUERY_TEXCOORD || kind == QUERY_COLOR)
     {
-        SceneDrawable d = fetchDrawable(fetchTriangle(index).drawableIndex);
+        SceneDrawable d = fetchDrawable(int(query.w));
         if (kind == QUERY_TEXCOORD) return vec4(fetchTexCoord(d, index, a), 0.0, 0.0);
         return fetchVertexColor(d, index, a);
     }
@@ -97,7 +97,7 @@ vec4 answer(vec4 query)
     if (kind == QUERY_COUNTS) return answerCounts(a);
     if (kind == QUERY_TRIANGLE_TEXCOORDS)
     {
-        SceneDrawable d = fetchDrawable(fetchTriangle(index).drawableIndex);
+        SceneDrawable d = fetchDrawable(int(query.w));
         vec2 texCoords[3];
         fetchTriangleTexCoords(d, index, texCoords[0], texCoords[1], texCoords[2]);
         return vec4(texCoords[a], 0.0, 0.0);
