@@ -135,8 +135,8 @@ public:
         if (!baseline.plain.ok) return fail(baseline.plain.error);
 
         bool ok = true;
-        for (const std::string& method : methods())
-            ok = measureMethod(sceneFile, method, settings.depth, baseline) && ok;
+        for (const MethodVariant& variant : variants())
+            ok = measureMethod(sceneFile, variant, settings.depth, baseline) && ok;
         return ok;
     }
 
@@ -158,22 +158,44 @@ public:
     }
 
 private:
-    /// The bench's options for `method` (none: only what every method shares), then --options.
-    std::string raytraceOptions(const std::string& method) const
+    /// The bench's options for a variant's own options, then --options.
+    std::string raytraceOptions(const std::string& variantOptions) const
     {
         std::string options = "mode=shader-reflective";
-        if (!method.empty()) options += " method=" + method;
+        if (!variantOptions.empty()) options += " " + variantOptions;
         if (!_options.extraOptions.empty()) options += " " + _options.extraOptions;
         return options;
     }
 
-    std::vector<std::string> methods() const
+    /// One row per scene: its `method` column and the options that select it.
+    struct MethodVariant
     {
-        if (!_options.methods.empty()) return _options.methods;
-        std::vector<std::string> names;
-        for (IntersectionMethod method : allIntersectionMethods())
-            names.push_back(intersectionMethodName(method));
-        return names;
+        std::string label;
+        std::string options;
+    };
+
+    /// Every method (or --methods); then, for the default method, each data compaction that
+    /// trades precision (the shared-vertex layout's 16-bit octahedral normals) switched off, so
+    /// that the speed-against-accuracy chart shows what the precision choice costs or gives.
+    std::vector<MethodVariant> variants() const
+    {
+        std::vector<std::string> names = _options.methods;
+        if (names.empty())
+            for (IntersectionMethod method : allIntersectionMethods())
+                names.push_back(intersectionMethodName(method));
+        std::vector<MethodVariant> result;
+        const std::string defaultMethod = intersectionMethodName(RaytraceOptions().method);
+        for (const std::string& name : names)
+        {
+            result.push_back({name, "method=" + name});
+            if (name == defaultMethod && _options.methods.empty())
+            {
+                const std::string off =
+                    std::string("disable=") + tracerSpeedUpName(TracerSpeedUp::SharedVertices);
+                result.push_back({name + " " + off, "method=" + name + " " + off});
+            }
+        }
+        return result;
     }
 
     RenderResult render(const std::string& file, const std::string& readerOptions,
@@ -198,10 +220,11 @@ private:
         return result;
     }
 
-    bool measureMethod(const std::string& sceneFile, const std::string& method, int depth,
+    bool measureMethod(const std::string& sceneFile, const MethodVariant& variant, int depth,
                        const SceneBaseline& baseline)
     {
-        const std::string options = raytraceOptions(method);
+        const std::string& method = variant.label;
+        const std::string options = raytraceOptions(variant.options);
         const std::string raytraceFile = sceneFile + ".raytrace";
         _glErrors->reset();
         const RenderResult timed = render(raytraceFile, options, _options.frames);
@@ -248,7 +271,7 @@ private:
                   << ", GL errors " << row.glErrors << std::endl;
         _rows.push_back(row);
         if (row.glErrors > 0)
-            return fail("'" + raytraceFile + "' method=" + method + ": " +
+            return fail("'" + raytraceFile + "' " + variant.options + ": " +
                         std::to_string(row.glErrors) + " OpenGL error(s)");
         return true;
     }

@@ -1,6 +1,7 @@
 #!/bin/sh
 # osgrt-bench at a tiny size with one frame: the CSV and JSON hold exactly one row per bundled
-# scene with mirrors and per intersection method, every timing, ray count and rate finite and
+# scene with mirrors and per intersection method (and the default method with
+# disable=shared-vertices, the precision variant), every timing, ray count and rate finite and
 # positive, every error finite and >= 0, no GL error, and the machine and GL renderer recorded.
 # No timing threshold: the numbers' size depends on the machine. Accuracy does not: every row's
 # first-hit disagreement, mirror RMSE and mirror bad fraction against the reference stay within
@@ -65,14 +66,22 @@ ACCURACY = {
     "several-lights.osgt": {"hit_disagreement": 0, "drawable_disagreement": 0, "image_rmse": 1.07e-07, "image_p99": 7.75e-07, "image_bad_fraction": 0},
     "sixteen-textures.osgt": {"hit_disagreement": 0.0167, "drawable_disagreement": 0, "image_rmse": 1.53e-05, "image_p99": 9.4e-05, "image_bad_fraction": 0},
 }
-def bound(column, measured):
-    floor = FLOAT_ROUNDING if column in ("image_rmse", "image_p99") else 0.0
+# The table was measured with float normals. The default shared-vertex layout keeps them as
+# 16-bit octahedral codes (at most 0.0073 degrees off, pack.shared_vertices_store_each_vertex_once),
+# which moves a lit colour by up to about 1.3e-4: its rows' RMSE and p99 may reach that, 1/30 of
+# an 8-bit step; the rows with disable=shared-vertices keep the float-rounding floor.
+OCTAHEDRAL_ROUNDING = 1.3e-4
+def bound(column, measured, options):
+    floor = 0.0
+    if column in ("image_rmse", "image_p99"):
+        floor = FLOAT_ROUNDING if "disable=shared-vertices" in options else OCTAHEDRAL_ROUNDING
     return max(2 * measured, floor)
 for r in rows:
     name = r["scene"] + " " + r["method"]
     bounds = ACCURACY.get(r["scene"], {})
-    over = ["%s %.4g > %.4g" % (c, float(r[c]), bound(c, m)) for c, m in sorted(bounds.items())
-            if not float(r[c]) <= bound(c, m)]
+    over = ["%s %.4g > %.4g" % (c, float(r[c]), bound(c, m, r["options"]))
+            for c, m in sorted(bounds.items())
+            if not float(r[c]) <= bound(c, m, r["options"])]
     check(bounds and not over, name + ": accuracy within twice the measured " +
           (", ".join(over) if over else "(" + ", ".join(sorted(bounds)) + ")"))
 sys.exit(1 if failures else 0)
