@@ -2,6 +2,13 @@
 // and unit-0 TexEnv) for one surface point, in the rebased world frame of scene_layout.glsl.
 // Used for rasterized fragments (pass 2) and for points that reflection rays reach.
 #include "scene_layout.glsl"
+// The scene's features (graph/SceneFeatureDefines.h, options/OptionValues.def scene-features):
+// the graph compiles this program for what the packed scene has, so code for a feature no
+// drawable or light has is left out; disable=scene-features sets OSGRT_DISABLE_SCENE_FEATURES
+// instead and the general program tests everything at run time.
+#pragma import_defines(OSGRT_DISABLE_SCENE_FEATURES, OSGRT_SCENE_LIGHT_COUNT)
+#pragma import_defines(OSGRT_SCENE_HAS_TEXTURES, OSGRT_SCENE_HAS_VERTEX_COLORS)
+#pragma import_defines(OSGRT_SCENE_HAS_SPOT_LIGHTS)
 
 /// Eye space to the rebased world frame, composed in double on the CPU every frame
 /// (graph/RebasedViewCallback). Not OSG's float osg_ViewMatrixInverse minus osgrt_sceneOrigin:
@@ -52,7 +59,9 @@ vec3 osgrt_worldSpotDirection(SceneLight light)
 /// §4.1: the current colour, the vertex colour or what Material::apply passes to glColor.
 vec4 osgrt_currentColor(SceneMaterial material, SurfacePoint point)
 {
+#if defined(OSGRT_DISABLE_SCENE_FEATURES) || defined(OSGRT_SCENE_HAS_VERTEX_COLORS)
     if (point.hasColor) return point.color;
+#endif
     if (material.colorMode == OSGRT_GL_AMBIENT) return material.ambient;
     if (material.colorMode == OSGRT_GL_SPECULAR) return material.specular;
     if (material.colorMode == OSGRT_GL_EMISSION) return material.emission;
@@ -85,7 +94,12 @@ vec4 osgrt_litColor(SceneDrawable drawable, SceneMaterial material, SurfacePoint
     vec3 normal = (twoSided && !point.frontFacing) ? -point.shadingNormal : point.shadingNormal;
 
     vec3 color = emission.rgb + ambient.rgb * drawable.lightModelAmbient.rgb;
+    // A compile-time bound lets the compiler unroll the loop (and drop it without lights).
+#ifdef OSGRT_SCENE_LIGHT_COUNT
+    for (int i = 0; i < OSGRT_SCENE_LIGHT_COUNT; ++i)
+#else
     for (int i = 0; i < osgrt_lightCount; ++i)
+#endif
     {
         SceneLight light = fetchLight(i);
         vec4 position = osgrt_worldLightPosition(light);
@@ -102,6 +116,7 @@ vec4 osgrt_litColor(SceneDrawable drawable, SceneMaterial material, SurfacePoint
                                  light.quadraticAttenuation * distance * distance);
         }
         float spot = 1.0;
+#if defined(OSGRT_DISABLE_SCENE_FEATURES) || defined(OSGRT_SCENE_HAS_SPOT_LIGHTS)
         if (light.spotCutoff != 180.0)
         {
             float cosine = dot(-toLight, osgrt_worldSpotDirection(light));
@@ -109,6 +124,7 @@ vec4 osgrt_litColor(SceneDrawable drawable, SceneMaterial material, SurfacePoint
                        ? osgrt_power(max(cosine, 0.0), light.spotExponent)
                        : 0.0;
         }
+#endif
         float lambert = dot(normal, toLight);
         vec3 halfway = normalize(toLight + viewer);
         float highlight =
@@ -149,9 +165,11 @@ vec4 shadeSurface(SurfacePoint point, vec3 viewer)
     vec4 color = (drawable.flags & OSGRT_DRAWABLE_FLAG_LIGHTING) != 0
                      ? osgrt_litColor(drawable, material, point, current, viewer)
                      : clamp(current, 0.0, 1.0);
+#if defined(OSGRT_DISABLE_SCENE_FEATURES) || defined(OSGRT_SCENE_HAS_TEXTURES)
     if (drawable.textureIndex >= 0)
         color = osgrt_applyTexEnv(material.texEnvMode, color,
                                   sampleSceneTexture(drawable.textureIndex, point.texCoord),
                                   material.texEnvColor);
+#endif
     return color;
 }

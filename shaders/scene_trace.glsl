@@ -6,6 +6,10 @@
 #include "scene_layout.glsl"
 #include "shared_values.glsl"
 #include "traversal_counters.glsl"
+// The scene's features, as in lighting.glsl: a hit fetches no colours or texcoords in a scene
+// that has none.
+#pragma import_defines(OSGRT_DISABLE_SCENE_FEATURES)
+#pragma import_defines(OSGRT_SCENE_HAS_TEXTURES, OSGRT_SCENE_HAS_VERTEX_COLORS)
 
 /// Bounce limit (docs/shading-model.md §5 maxDepth; 0 = no reflections). At most
 /// OSGRT_MAX_BOUNCES, the loop bound GLSL needs to be constant.
@@ -139,17 +143,22 @@ SurfacePoint surfaceAtHit(RayHit hit, vec3 origin, vec3 direction, out vec3 geom
                                                       w.z * fetchVertexNormal(hit.triangle, 2));
     point.shadingNormal = dot(normal, normal) > 0.0 ? normalize(normal) : geometricNormal;
     point.frontFacing = dot(geometricNormal, direction) < 0.0;
-    point.hasColor = drawable.colorOffset >= 0;
+    point.hasColor = false;
     point.color = vec4(0.0);
+#if defined(OSGRT_DISABLE_SCENE_FEATURES) || defined(OSGRT_SCENE_HAS_VERTEX_COLORS)
+    point.hasColor = drawable.colorOffset >= 0;
     if (point.hasColor)
         point.color = w.x * fetchVertexColor(drawable, hit.triangle, 0) +
                       w.y * fetchVertexColor(drawable, hit.triangle, 1) +
                       w.z * fetchVertexColor(drawable, hit.triangle, 2);
+#endif
     point.texCoord = vec2(0.0);
+#if defined(OSGRT_DISABLE_SCENE_FEATURES) || defined(OSGRT_SCENE_HAS_TEXTURES)
     if (drawable.texCoordOffset >= 0)
         point.texCoord = w.x * fetchTexCoord(drawable, hit.triangle, 0) +
                          w.y * fetchTexCoord(drawable, hit.triangle, 1) +
                          w.z * fetchTexCoord(drawable, hit.triangle, 2);
+#endif
     return point;
 }
 

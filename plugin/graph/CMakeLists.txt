@@ -10,7 +10,8 @@ add_library(osgrt_graph STATIC
   RaytraceControls.cpp
   RaytraceGraph.cpp
   RaytraceProgram.cpp
-  RebasedViewCallback.cpp)
+  RebasedViewCallback.cpp
+  SceneFeatureDefines.cpp)
 add_library(osgRaytrace::graph ALIAS osgrt_graph)
 
 target_include_directories(osgrt_graph PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")

@@ -7,6 +7,7 @@
 #include "graph/PackedSceneBinding.h"
 #include "graph/PassTwoCopy.h"
 #include "graph/RebasedViewCallback.h"
+#include "graph/SceneFeatureDefines.h"
 #include "graph/ShaderUniformNames.h"
 #include "options/SharedGlslConstants.h"
 
@@ -114,6 +115,9 @@ RaytraceGraph buildRaytraceGraph(osg::Node& model, const CollectedScene& collect
     }
     setDebugOutputState(*state, options.debug);
     setDisabledSpeedUps(*state, options.disabled, packed.triangleLayout);
+    const bool specialize = std::find(options.disabled.begin(), options.disabled.end(),
+                                      TracerSpeedUp::SceneFeatures) == options.disabled.end();
+    setSceneFeatureDefines(*state, sceneFeatures(collected, packed), specialize);
     osg::ref_ptr<osg::Uniform> background =
         new osg::Uniform(uniformName::backgroundColor, defaultClearColor);
     background->setDataVariance(osg::Object::DYNAMIC);

@@ -51,7 +51,9 @@ std::string glslDisableDefine(TracerSpeedUp speedUp)
 
 std::vector<std::string> shaderDefineNames()
 {
-    std::vector<std::string> names = {traversalCountersDefine};
+    std::vector<std::string> names = {traversalCountersDefine, sceneHasTexturesDefine,
+                                      sceneHasVertexColorsDefine, sceneHasSpotLightsDefine,
+                                      sceneLightCountDefine};
     for (TracerSpeedUp speedUp : allTracerSpeedUps())
         names.push_back(glslDisableDefine(speedUp));
     return names;

@@ -32,6 +32,16 @@ std::string glslDisableDefine(TracerSpeedUp speedUp);
 /// debug=traversal-counts only.
 constexpr const char* traversalCountersDefine = "OSGRT_TRAVERSAL_COUNTERS";
 
+/// The preprocessor names that compile pass 2's program for the packed scene's features
+/// (graph/SceneFeatureDefines.h), set unless `disable=scene-features`. Each HAS name is set
+/// only when some drawable or light of the scene has the feature, so a program without it
+/// carries none of its code; the light count is the scene's number of lights, the light loop's
+/// compile-time bound.
+constexpr const char* sceneHasTexturesDefine = "OSGRT_SCENE_HAS_TEXTURES";
+constexpr const char* sceneHasVertexColorsDefine = "OSGRT_SCENE_HAS_VERTEX_COLORS";
+constexpr const char* sceneHasSpotLightsDefine = "OSGRT_SCENE_HAS_SPOT_LIGHTS";
+constexpr const char* sceneLightCountDefine = "OSGRT_SCENE_LIGHT_COUNT";
+
 /// Every preprocessor name the graph may set on pass 2's StateSet (osg::StateSet::setDefine),
 /// each of which a shader must import with `#pragma import_defines` or OSG does not pass it on
 /// (raytrace.program_uniforms_match_graph checks that).
