@@ -11,3 +11,9 @@ target_link_libraries(graph_unusable_matrices_keep_last_placement PRIVATE
   osgRaytrace::graph osgrt_pack_test_support)
 osgrt_add_test(NAME graph.unusable_matrices_keep_last_placement
   COMMAND graph_unusable_matrices_keep_last_placement LABELS graph TIMEOUT 120)
+
+add_executable(graph_scene_feature_defines_follow_scene scene_feature_defines_follow_scene.cpp)
+target_link_libraries(graph_scene_feature_defines_follow_scene PRIVATE
+  osgRaytrace::graph osgrt_pack_test_support)
+osgrt_add_test(NAME graph.scene_feature_defines_follow_scene
+  COMMAND graph_scene_feature_defines_follow_scene LABELS graph TIMEOUT 120)

@@ -103,7 +103,8 @@ foreach(test
     intersection_methods_agree
     fixed_lighting_blends_reflection_over_pass_one
     shader_lighting_matches_reference
-    far_from_origin_renders_like_origin)
+    far_from_origin_renders_like_origin
+    scene_features_render_like_general_program)
   osgrt_add_test(NAME raytrace_${test}
     COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/${test}.sh"
             $<TARGET_FILE:osgrt-render> $<TARGET_FILE:osgrt-reference>
