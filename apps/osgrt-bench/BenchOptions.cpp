@@ -60,6 +60,14 @@ BenchParse parseBenchOptions(int argc, char** argv, BenchOptions& options, std::
                 !applyRaytraceOptions(options.extraOptions, options.extraSettings, why))
                 args.reject(options.extraOptions, why);
         }
+        else if (args.is("--alternate"))
+        {
+            std::string why;
+            RaytraceOptions parsed;
+            if (args.text(options.alternateOptions, "raytrace options, e.g. \"disable=NAME\"") &&
+                !applyRaytraceOptions(options.alternateOptions, parsed, why))
+                args.reject(options.alternateOptions, why);
+        }
         else if (args.is("--scaling"))
         {
             std::vector<std::string> sizes;
@@ -117,6 +125,7 @@ std::string benchUsage()
             "                   [--methods "
          << methodNames()
          << "] [--options \"raytrace options\"]\n"
+            "                   [--alternate \"raytrace options\"]\n"
             "                   [--views views.txt] [--csv out.csv] [--json out.json]\n"
             "                   [--backend auto|osmesa|egl]\n"
             "\n"
@@ -141,6 +150,9 @@ std::string benchUsage()
          << ")\n"
             "  --options TEXT  raytrace options after the bench's mode=shader-reflective\n"
             "                  method=NAME (later options win), e.g. \"depth=2\"\n"
+            "  --alternate TEXT  per scene and method, the reflection pass also with these\n"
+            "                  options added (e.g. \"disable=scene-features\"), the two taking\n"
+            "                  turns frame by frame in one viewer; prints both and their ratio\n"
             "  --views FILE    camera per scene, lines 'SCENE ex,ey,ez,cx,cy,cz,ux,uy,uz';\n"
             "                  others use the home view (default:\n"
             "                  "

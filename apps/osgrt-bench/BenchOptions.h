@@ -28,6 +28,9 @@ struct BenchOptions
     /// they win; and what the plugin's parser reads from them alone.
     std::string extraOptions;
     RaytraceOptions extraSettings;
+    /// --alternate: per scene and method, the reflection pass also with these raytrace options
+    /// added, the two taking turns frame by frame (SideBySide.h); printed, not in the CSV.
+    std::string alternateOptions;
     /// Camera per scene (SceneViews.h); default: defaultViewsFile().
     std::string viewsFile;
     std::string csvFile;

@@ -14,6 +14,7 @@ add_library(osgrt_bench STATIC
   MachineInfo.cpp
   ReportFormat.cpp
   SceneViews.cpp
+  SideBySide.cpp
   Spread.cpp
   TimedRender.cpp
   TraversalCounts.cpp)

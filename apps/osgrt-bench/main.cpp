@@ -10,6 +10,7 @@
 #include "ScalingBench.h"
 #endif
 #include "SceneViews.h"
+#include "SideBySide.h"
 #include "TimedRender.h"
 
 #include "cli/ArgumentCursor.h"
@@ -198,8 +199,8 @@ private:
         return result;
     }
 
-    RenderResult render(const std::string& file, const std::string& readerOptions,
-                        unsigned int frames)
+    RenderRequest renderRequest(const std::string& file, const std::string& readerOptions,
+                                unsigned int frames) const
     {
         RenderRequest request;
         request.sceneFile = file;
@@ -214,7 +215,13 @@ private:
             request.center = _view->center;
             request.up = _view->up;
         }
-        RenderResult result = renderTimed(request);
+        return request;
+    }
+
+    RenderResult render(const std::string& file, const std::string& readerOptions,
+                        unsigned int frames)
+    {
+        RenderResult result = renderTimed(renderRequest(file, readerOptions, frames));
         if (result.ok)
             _environment.noteRenderer(result.gl.vendor, result.gl.renderer, result.gl.version);
         return result;
@@ -273,6 +280,26 @@ private:
         if (row.glErrors > 0)
             return fail("'" + raytraceFile + "' " + variant.options + ": " +
                         std::to_string(row.glErrors) + " OpenGL error(s)");
+        return _options.alternateOptions.empty() || measureAlternate(raytraceFile, options, row);
+    }
+
+    /// --alternate: the reflection pass with and without the extra options, frame by frame.
+    bool measureAlternate(const std::string& raytraceFile, const std::string& options,
+                          const BenchRow& row)
+    {
+        SideBySide pair;
+        std::string error;
+        if (!measureSideBySide(renderRequest(raytraceFile, "", _options.frames), options,
+                               _options.alternateOptions, pair, error))
+            return fail(error);
+        std::cout << program << ": " << row.scene << " " << row.method
+                  << ": side by side, reflection pass " << pair.passMs.median << " ms, with '"
+                  << _options.alternateOptions << "' " << pair.otherPassMs.median << " ms: ratio "
+                  << pair.ratio.median << " (" << pair.ratio.min << "-" << pair.ratio.max
+                  << " over " << _options.frames << " rounds)" << std::endl;
+        if (_glErrors->getCount() > row.glErrors)
+            return fail("'" + raytraceFile + "' with '" + _options.alternateOptions +
+                        "': OpenGL error(s)");
         return true;
     }
 
