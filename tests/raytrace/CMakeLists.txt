@@ -103,8 +103,7 @@ foreach(test
     intersection_methods_agree
     fixed_lighting_blends_reflection_over_pass_one
     shader_lighting_matches_reference
-    far_from_origin_renders_like_origin
-    scene_features_render_like_general_program)
+    far_from_origin_renders_like_origin)
   osgrt_add_test(NAME raytrace_${test}
     COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/${test}.sh"
             $<TARGET_FILE:osgrt-render> $<TARGET_FILE:osgrt-reference>
@@ -112,6 +111,16 @@ foreach(test
             "${scenes}/default.osgt" "${PROJECT_SOURCE_DIR}/shaders"
     NEEDS_FORK LABELS raytrace TIMEOUT 600)
 endforeach()
+
+# The scene-features test also renders tests/reference's flat-lit scene: vertex colours, which
+# no bundled scene has.
+osgrt_add_test(NAME raytrace_scene_features_render_like_general_program
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/scene_features_render_like_general_program.sh"
+          $<TARGET_FILE:osgrt-render> $<TARGET_FILE:osgrt-reference>
+          $<TARGET_FILE:osgrt-diff> $<TARGET_FILE:masked_difference_check>
+          "${scenes}/default.osgt" "${PROJECT_SOURCE_DIR}/shaders"
+          $<TARGET_FILE:make_flat_lit_scene>
+  NEEDS_FORK LABELS raytrace TIMEOUT 600)
 
 # One test per bundled scene of the reflection scenes (scenes/README.md), each rendering its
 # scene through .raytrace against osgrt-reference plus the scene's own assertion. The scripts
