@@ -5,8 +5,6 @@
 // disable=stack-links (plugin/options/OptionValues.def) compiles the stack of node indices back
 // in, for measuring.
 #pragma import_defines(OSGRT_DISABLE_STACK_LINKS)
-// disable=register-stack keeps every stack entry in the arrays, for measuring.
-#pragma import_defines(OSGRT_DISABLE_REGISTER_STACK)
 
 /// Slab test of a box against the ray origin + t direction, t in [0, tMax]; `inverseDirection`
 /// is 1 / direction with zero components replaced (osgrt_safeInverse). Returns the entry t, or
@@ -59,14 +57,6 @@ bool traverseBvh(vec3 origin, vec3 direction, inout RayHit hit)
     int nodeStack[OSGRT_BVH_STACK_SIZE];
     float entryStack[OSGRT_BVH_STACK_SIZE];
     int stackSize = 0;
-#ifndef OSGRT_DISABLE_REGISTER_STACK
-    // The newest four entries live in variables (the speed-up register-stack): an array indexed
-    // per lane is scratch memory on llvmpipe, each access a gather or scatter over the 8 lanes,
-    // while most pushes are popped again within a few steps. topNode0 is entry stackSize - 1,
-    // topNode3 entry stackSize - 4; the arrays hold entries 0 .. stackSize - 5.
-    int topNode0 = 0, topNode1 = 0, topNode2 = 0, topNode3 = 0;
-    float topEntry0 = 0.0, topEntry1 = 0.0, topEntry2 = 0.0, topEntry3 = 0.0;
-#endif
     bool found = false;
 
     vec3 rayOrigin = origin;
@@ -99,27 +89,9 @@ bool traverseBvh(vec3 origin, vec3 direction, inout RayHit hit)
                 bool leftFirst = tLeft <= tRight;
                 if (stackSize < OSGRT_BVH_STACK_SIZE)
                 {
-                    int pushedNode = leftFirst ? osgrt_stackEntry(right, node.first + 1)
-                                               : osgrt_stackEntry(left, node.first);
-                    float pushedEntry = leftFirst ? tRight : tLeft;
-#ifdef OSGRT_DISABLE_REGISTER_STACK
-                    nodeStack[stackSize] = pushedNode;
-                    entryStack[stackSize] = pushedEntry;
-#else
-                    if (stackSize >= 4)
-                    {
-                        nodeStack[stackSize - 4] = topNode3;
-                        entryStack[stackSize - 4] = topEntry3;
-                    }
-                    topNode3 = topNode2;
-                    topNode2 = topNode1;
-                    topNode1 = topNode0;
-                    topNode0 = pushedNode;
-                    topEntry3 = topEntry2;
-                    topEntry2 = topEntry1;
-                    topEntry1 = topEntry0;
-                    topEntry0 = pushedEntry;
-#endif
+                    nodeStack[stackSize] = leftFirst ? osgrt_stackEntry(right, node.first + 1)
+                                                     : osgrt_stackEntry(left, node.first);
+                    entryStack[stackSize] = leftFirst ? tRight : tLeft;
                     ++stackSize;
                 }
                 node = leftFirst ? left : right;
@@ -169,31 +141,14 @@ bool traverseBvh(vec3 origin, vec3 direction, inout RayHit hit)
                 rayDirection = direction;
                 inverseDirection = worldInverse;
             }
-#ifdef OSGRT_DISABLE_REGISTER_STACK
-            int poppedNode = nodeStack[stackSize];
-            float poppedEntry = entryStack[stackSize];
-#else
-            int poppedNode = topNode0;
-            float poppedEntry = topEntry0;
-            topNode0 = topNode1;
-            topNode1 = topNode2;
-            topNode2 = topNode3;
-            topEntry0 = topEntry1;
-            topEntry1 = topEntry2;
-            topEntry2 = topEntry3;
-            if (stackSize >= 4)
-            {
-                topNode3 = nodeStack[stackSize - 4];
-                topEntry3 = entryStack[stackSize - 4];
-            }
-#endif
-            if (poppedEntry >= hit.t) continue;
+            if (entryStack[stackSize] >= hit.t) continue;
 #ifdef OSGRT_DISABLE_STACK_LINKS
-            node = instance >= 0 ? fetchBottomNode(poppedNode) : fetchTopNode(poppedNode);
+            node = instance >= 0 ? fetchBottomNode(nodeStack[stackSize])
+                                 : fetchTopNode(nodeStack[stackSize]);
             osgrt_countWork(osgrt_nodeFetches, 1);
 #else
-            node.first = poppedNode >> OSGRT_BVH_STACK_COUNT_BITS;
-            node.count = poppedNode & ((1 << OSGRT_BVH_STACK_COUNT_BITS) - 1);
+            node.first = nodeStack[stackSize] >> OSGRT_BVH_STACK_COUNT_BITS;
+            node.count = nodeStack[stackSize] & ((1 << OSGRT_BVH_STACK_COUNT_BITS) - 1);
 #endif
             visiting = true;
         }

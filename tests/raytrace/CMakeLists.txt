@@ -336,17 +336,7 @@ if(TARGET osgrt_bench)
   osgrt_add_test(NAME raytrace_traversal_counts_match_cpu_walk_bvh_without_stack_links
     COMMAND traversal_counts_match_cpu_walk "${scenes}/default.osgt" "accel=bvh disable=stack-links"
     NEEDS_FORK LABELS raytrace)
-  osgrt_add_test(NAME raytrace_traversal_counts_match_cpu_walk_bvh_without_register_stack
-    COMMAND traversal_counts_match_cpu_walk "${scenes}/default.osgt" "accel=bvh disable=register-stack"
-    NEEDS_FORK LABELS raytrace)
-  # The register stack losing an entry when it pops (its third variable not refilled from the
-# fourth): the walk and the shader part on some pixels.
-osgrt_add_mutation_test(NAME mutation.raytrace_traversal_counts.register_stack_loses_entry
-  SHADER bvh_traverse.glsl "/^            topNode2 = topNode3\\x3b$/d"
-  EXPECT "^FAIL: all three counts equal the walk's"
-  COMMAND $<TARGET_FILE:traversal_counts_match_cpu_walk> "${scenes}/default.osgt" "accel=bvh"
-  NEEDS_FORK)
-osgrt_add_test(NAME raytrace_traversal_counts_match_cpu_walk_spheres
+  osgrt_add_test(NAME raytrace_traversal_counts_match_cpu_walk_spheres
     COMMAND traversal_counts_match_cpu_walk "${scenes}/default.osgt" "accel=spheres"
     NEEDS_FORK LABELS raytrace)
 endif()
