@@ -18,7 +18,6 @@
 #include <osgDB/ReadFile>
 #include <osgDB/Registry>
 
-#include <algorithm>
 #include <chrono>
 #include <climits>
 #include <sstream>
@@ -130,8 +129,7 @@ public:
         osgrt::PackedScene packed;
         const osgrt::TriangleLayout triangleLayout = osgrt::triangleLayoutFor(
             osgrt::readsPrecomputedRows(settings.method),
-            std::find(settings.disabled.begin(), settings.disabled.end(),
-                      osgrt::TracerSpeedUp::SharedVertices) != settings.disabled.end());
+            osgrt::isDisabled(settings, osgrt::TracerSpeedUp::SharedVertices));
         if (!osgrt::packScene(collected, GLint(INT_MAX), packed, error, triangleLayout))
             return unchanged(model, modelFile, LoaderStage::Pack, error);
         for (const std::string& warning : packed.warnings)

@@ -555,17 +555,26 @@ vec3 fetchTriangleGeometricNormal(int index, SceneInstance instance)
     return normalize(cross(position1 - position0, position2 - position0));
 }
 
-/// Unit normal of vertex `vertex` (0..2) of triangle `triangle` (zero where the model's is).
-vec3 fetchVertexNormal(int triangle, int vertex)
+/// Unit normals of the three vertices of triangle `triangle` (zero where the model's is). One
+/// call per hit: the shared-vertex layout reads the triangle's slot once for all three.
+void fetchVertexNormals(int triangle, out vec3 normal0, out vec3 normal1, out vec3 normal2)
 {
     if (osgrt_sharedVertexLayout())
     {
         ivec4 corners = floatBitsToInt(
             texelFetch(osgrt_trianglePositions, triangle * OSGRT_SHARED_VERTEX_SLOTS_PER_TRIANGLE));
-        vec4 record = texelFetch(osgrt_trianglePositions, corners[vertex]);
-        return decodeOctahedralNormal(floatBitsToUint(record.w));
+        normal0 = decodeOctahedralNormal(
+            floatBitsToUint(texelFetch(osgrt_trianglePositions, corners.x).w));
+        normal1 = decodeOctahedralNormal(
+            floatBitsToUint(texelFetch(osgrt_trianglePositions, corners.y).w));
+        normal2 = decodeOctahedralNormal(
+            floatBitsToUint(texelFetch(osgrt_trianglePositions, corners.z).w));
+        return;
     }
-    return texelFetch(osgrt_triangleNormals, triangle * OSGRT_SLOTS_PER_TRIANGLE + vertex).xyz;
+    int base = triangle * OSGRT_SLOTS_PER_TRIANGLE;
+    normal0 = texelFetch(osgrt_triangleNormals, base).xyz;
+    normal1 = texelFetch(osgrt_triangleNormals, base + 1).xyz;
+    normal2 = texelFetch(osgrt_triangleNormals, base + 2).xyz;
 }
 
 /// Texcoord of a vertex of `triangle`, which must belong to the textured `drawable`.

@@ -138,9 +138,9 @@ SurfacePoint surfaceAtHit(RayHit hit, vec3 origin, vec3 direction, out vec3 geom
     SurfacePoint point;
     point.drawable = hit.drawable;
     point.position = origin + hit.t * direction;
-    vec3 normal = instanceNormalToWorld(instance, w.x * fetchVertexNormal(hit.triangle, 0) +
-                                                      w.y * fetchVertexNormal(hit.triangle, 1) +
-                                                      w.z * fetchVertexNormal(hit.triangle, 2));
+    vec3 normal0, normal1, normal2;
+    fetchVertexNormals(hit.triangle, normal0, normal1, normal2);
+    vec3 normal = instanceNormalToWorld(instance, w.x * normal0 + w.y * normal1 + w.z * normal2);
     point.shadingNormal = dot(normal, normal) > 0.0 ? normalize(normal) : geometricNormal;
     point.frontFacing = dot(geometricNormal, direction) < 0.0;
     point.hasColor = false;

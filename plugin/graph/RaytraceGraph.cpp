@@ -115,8 +115,7 @@ RaytraceGraph buildRaytraceGraph(osg::Node& model, const CollectedScene& collect
     }
     setDebugOutputState(*state, options.debug);
     setDisabledSpeedUps(*state, options.disabled, packed.triangleLayout);
-    const bool specialize = std::find(options.disabled.begin(), options.disabled.end(),
-                                      TracerSpeedUp::SceneFeatures) == options.disabled.end();
+    const bool specialize = !isDisabled(options, TracerSpeedUp::SceneFeatures);
     setSceneFeatureDefines(*state, sceneFeatures(collected, packed), specialize);
     osg::ref_ptr<osg::Uniform> background =
         new osg::Uniform(uniformName::backgroundColor, defaultClearColor);

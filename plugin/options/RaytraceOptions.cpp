@@ -240,6 +240,12 @@ bool readsPrecomputedRows(IntersectionMethod method)
     return at < std::size(methodEntries) && methodEntries[at].readsRows;
 }
 
+bool isDisabled(const RaytraceOptions& options, TracerSpeedUp speedUp)
+{
+    return std::find(options.disabled.begin(), options.disabled.end(), speedUp) !=
+           options.disabled.end();
+}
+
 bool guaranteesWatertightness(IntersectionMethod method)
 {
     const std::size_t at = std::size_t(shaderCode(method));

@@ -116,6 +116,9 @@ const char* intersectionGlslFunction(IntersectionMethod method);
 /// True for the method that reads Baldwin-Weber rows instead of vertices: the scene must be
 /// packed for it (pack/TriangleLayout.h), so switching to or from it needs a reload.
 bool readsPrecomputedRows(IntersectionMethod method);
+
+/// True when `disable=` names `speedUp` in `options`.
+bool isDisabled(const RaytraceOptions& options, TracerSpeedUp speedUp);
 /// True for a method that never lets a ray pass between triangles sharing an edge or vertex
 /// (the stability suite, tests/intersection, requires it of these only).
 bool guaranteesWatertightness(IntersectionMethod method);

@@ -391,9 +391,7 @@ int main(int argc, char** argv)
     }
     const std::string scene = argv[1];
     const bool bvh = settings.accel == osgrt::AccelerationStructure::Bvh;
-    const std::vector<osgrt::TracerSpeedUp>& disabled = settings.disabled;
-    const bool stackLinks = std::find(disabled.begin(), disabled.end(),
-                                      osgrt::TracerSpeedUp::StackLinks) == disabled.end();
+    const bool stackLinks = !osgrt::isDisabled(settings, osgrt::TracerSpeedUp::StackLinks);
     bool home = true;
     osg::Vec3d camera[3];
     if (argc > 3)
@@ -415,11 +413,10 @@ int main(int argc, char** argv)
     const osgrt::CollectedScene collected = osgrt::collectScene(*model, osgrt::CollectOptions());
     osgrt::PackedScene packed;
     // Packed as the pseudo-loader packs for these options (its triangle layout).
-    const bool sharedVertices = std::find(disabled.begin(), disabled.end(),
-                                          osgrt::TracerSpeedUp::SharedVertices) == disabled.end();
     if (!osgrt::packScene(collected, packingTexelLimit, packed, error,
-                          osgrt::triangleLayoutFor(osgrt::readsPrecomputedRows(settings.method),
-                                                   !sharedVertices)))
+                          osgrt::triangleLayoutFor(
+                              osgrt::readsPrecomputedRows(settings.method),
+                              osgrt::isDisabled(settings, osgrt::TracerSpeedUp::SharedVertices))))
     {
         std::cerr << scene << ": " << error << std::endl;
         return 1;

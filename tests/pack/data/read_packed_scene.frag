@@ -82,7 +82,12 @@ vec4 answer(vec4 query)
         vec3 p = a == 0 ? t.position0 : (a == 1 ? t.position1 : t.position2);
         return vec4(p, float(fetchTriangleSource(index)));
     }
-    if (kind == QUERY_NORMAL) return vec4(fetchVertexNormal(index, a), 0.0);
+    if (kind == QUERY_NORMAL)
+    {
+        vec3 normals[3];
+        fetchVertexNormals(index, normals[0], normals[1], normals[2]);
+        return vec4(normals[a], 0.0);
+    }
     if (kind == QUERY_TEXCOORD || kind == QUERY_COLOR)
     {
         SceneDrawable d = fetchDrawable(int(query.w));
