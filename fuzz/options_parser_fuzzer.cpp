@@ -1,6 +1,6 @@
 // The pseudo-loader's text inputs: the option string (applyRaytraceOptions), the file name with
 // parameters in it (splitFileNameParameters, looksLikeParameters), reflect= rules
-// (parseReflectRule) and the name glob. Nothing may crash, and:
+// (parseReflectRule), floor= and the name glob. Nothing may crash, and:
 // - parsing is deterministic and an accepted option string round-trips: its canonical spelling
 //   (describeRaytraceOptions, what the tools print) parses to the same options;
 // - a refusal always comes with a message;
@@ -26,7 +26,9 @@ namespace
 bool sameOptions(const osgrt::RaytraceOptions& a, const osgrt::RaytraceOptions& b)
 {
     if (a.depth != b.depth || a.mode != b.mode || a.method != b.method || a.accel != b.accel ||
-        a.debug != b.debug || a.stats != b.stats || a.reflectRules.size() != b.reflectRules.size())
+        a.debug != b.debug || a.stats != b.stats || a.disabled != b.disabled ||
+        a.floor.present != b.floor.present || a.floor.coefficient != b.floor.coefficient ||
+        a.floor.pattern != b.floor.pattern || a.reflectRules.size() != b.reflectRules.size())
         return false;
     for (std::size_t i = 0; i < a.reflectRules.size(); ++i)
         if (a.reflectRules[i].nameGlob != b.reflectRules[i].nameGlob ||
@@ -55,6 +57,9 @@ void checkOptionString(const std::string& text)
         osgrt_fuzz::require(!rule.nameGlob.empty() && rule.coefficient >= 0.0f &&
                                 rule.coefficient <= 1.0f,
                             "accepted reflect= rule has a glob and a coefficient in [0,1]");
+    osgrt_fuzz::require(!first.floor.present ||
+                            (first.floor.coefficient >= 0.0f && first.floor.coefficient <= 1.0f),
+                        "an accepted floor= has a coefficient in [0,1]");
 
     const std::string canonical = osgrt::describeRaytraceOptions(first);
     osgrt::RaytraceOptions reparsed;

@@ -1,9 +1,10 @@
 #include "options/RaytraceOptions.h"
 
+#include "options/Coefficient.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <charconv>
 #include <cstdlib>
 #include <iterator>
 
@@ -69,6 +70,11 @@ const char* const tracerSpeedUpNames[] = {
 #include "options/OptionValues.def"
 };
 
+const char* const floorPatternNames[] = {
+#define OSGRT_FLOOR_PATTERN(enumerator, name) name,
+#include "options/OptionValues.def"
+};
+
 template <typename Value, std::size_t count>
 const char* nameIn(const char* const (&names)[count], Value value)
 {
@@ -112,18 +118,37 @@ bool parseDepth(const std::string& value, int& depth)
     return true;
 }
 
-/// The shortest decimal that parseReflectRule (double, then float) reads back to `value`: the
-/// float's own shortest ("0.9"), unless the double rounding on the way back would change it; then
-/// the shortest of its exact double value, which reads back exactly.
-std::string coefficientText(float value)
+/// The text after "floor=": "off", or COEF with an optional ":PATTERN". On failure `reason` says
+/// what is wrong with it.
+bool parseFloor(const std::string& value, FloorOption& floor, std::string& reason)
 {
-    char number[64];
-    std::to_chars_result written = std::to_chars(number, number + sizeof(number), value);
-    double back = 0.0;
-    std::from_chars(number, written.ptr, back);
-    if (float(back) != value)
-        written = std::to_chars(number, number + sizeof(number), double(value));
-    return std::string(number, written.ptr);
+    if (value == "off")
+    {
+        floor = FloorOption();
+        return true;
+    }
+    const std::string::size_type colon = value.find(':');
+    const std::string number = value.substr(0, colon);
+    FloorOption parsed;
+    parsed.present = true;
+    if (number.empty())
+    {
+        reason = "empty COEF";
+        return false;
+    }
+    if (!parseCoefficient(number, parsed.coefficient, reason)) return false;
+    if (colon != std::string::npos)
+    {
+        const std::string pattern = value.substr(colon + 1);
+        if (!findNamed(allFloorPatterns(), floorPatternName, pattern, parsed.pattern))
+        {
+            reason =
+                "PATTERN '" + pattern + "' is not one of " + joinedNames(allFloorPatterns(), "|");
+            return false;
+        }
+    }
+    floor = parsed;
+    return true;
 }
 
 } // namespace
@@ -154,6 +179,12 @@ const char* tracerSpeedUpName(TracerSpeedUp speedUp)
     // Not a uniform's code: only its position in the table.
     const std::size_t at = std::size_t(speedUp);
     return at < std::size(tracerSpeedUpNames) ? tracerSpeedUpNames[at] : "";
+}
+
+const char* floorPatternName(FloorPattern pattern)
+{
+    const std::size_t at = std::size_t(pattern);
+    return at < std::size(floorPatternNames) ? floorPatternNames[at] : "";
 }
 
 const std::vector<RenderMode>& allRenderModes()
@@ -202,6 +233,15 @@ const std::vector<TracerSpeedUp>& allTracerSpeedUps()
     return speedUps;
 }
 
+const std::vector<FloorPattern>& allFloorPatterns()
+{
+    static const std::vector<FloorPattern> patterns = {
+#define OSGRT_FLOOR_PATTERN(enumerator, name) FloorPattern::enumerator,
+#include "options/OptionValues.def"
+    };
+    return patterns;
+}
+
 std::string joinedNames(const std::vector<RenderMode>& values, const std::string& separator)
 {
     return join(values, renderModeName, separator);
@@ -226,6 +266,11 @@ std::string joinedNames(const std::vector<DebugOutput>& values, const std::strin
 std::string joinedNames(const std::vector<TracerSpeedUp>& values, const std::string& separator)
 {
     return join(values, tracerSpeedUpName, separator);
+}
+
+std::string joinedNames(const std::vector<FloorPattern>& values, const std::string& separator)
+{
+    return join(values, floorPatternName, separator);
 }
 
 const char* intersectionGlslFunction(IntersectionMethod method)
@@ -268,10 +313,12 @@ bool applyRaytraceOptions(const std::string& text, RaytraceOptions& options, std
     const std::string accels = joinedNames(allAccelerationStructures(), "|");
     const std::string outputs = joinedNames(allDebugOutputs(), "|");
     const std::string speedUps = joinedNames(allTracerSpeedUps(), "|");
-    const std::string accepted =
-        "accepted: depth=" + std::to_string(minimumDepth) + ".." + std::to_string(maximumDepth) +
-        ", mode=" + modes + ", method=" + methods + ", accel=" + accels +
-        ", reflect=NAME_GLOB:COEF, debug=" + outputs + ", disable=" + speedUps + ", stats";
+    const std::string floorForms = "COEF[:" + joinedNames(allFloorPatterns(), "|") + "]|off";
+    const std::string accepted = "accepted: depth=" + std::to_string(minimumDepth) + ".." +
+                                 std::to_string(maximumDepth) + ", mode=" + modes +
+                                 ", method=" + methods + ", accel=" + accels +
+                                 ", reflect=NAME_GLOB:COEF, debug=" + outputs +
+                                 ", disable=" + speedUps + ", floor=" + floorForms + ", stats";
     for (const std::string& token : tokens(text))
     {
         if (token == "stats")
@@ -346,6 +393,16 @@ bool applyRaytraceOptions(const std::string& text, RaytraceOptions& options, std
                 std::sort(disabled.begin(), disabled.end());
             }
         }
+        else if (key == "floor")
+        {
+            std::string reason;
+            if (!parseFloor(value, options.floor, reason))
+            {
+                error =
+                    bad + "floor must be " + floorForms + " with COEF in [0,1] (" + reason + ")";
+                return false;
+            }
+        }
         else if (key == "reflect")
         {
             ReflectRule rule;
@@ -377,6 +434,12 @@ std::string describeRaytraceOptions(const RaytraceOptions& options)
         text += std::string(" disable=") + tracerSpeedUpName(speedUp);
     for (const ReflectRule& rule : options.reflectRules)
         text += " reflect=" + rule.nameGlob + ":" + coefficientText(rule.coefficient);
+    if (options.floor.present)
+    {
+        text += " floor=" + coefficientText(options.floor.coefficient);
+        if (options.floor.pattern != FloorPattern::Checker)
+            text += std::string(":") + floorPatternName(options.floor.pattern);
+    }
     if (options.stats) text += " stats";
     return text;
 }

@@ -49,6 +49,24 @@ enum class TracerSpeedUp
 #include "options/OptionValues.def"
 };
 
+/// The surface of the ground plane floor= adds (OptionValues.def, floor/GroundPlane.h).
+enum class FloorPattern
+{
+#define OSGRT_FLOOR_PATTERN(enumerator, name) enumerator,
+#include "options/OptionValues.def"
+};
+
+/// `floor=COEF[:PATTERN]`: a reflective ground plane under the model's bounding box, which the
+/// loader adds to the model before stage 1 (floor/GroundPlane.h) and osgrt-reference adds to the
+/// scene it traces. `floor=off` (the default) adds none; `floor=0` adds one that reflects nothing.
+struct FloorOption
+{
+    bool present = false;
+    /// Its ReflectionCoefficient, in [0,1].
+    float coefficient = 0.0f;
+    FloorPattern pattern = FloorPattern::Checker;
+};
+
 /// Everything the pseudo-loader accepts, with its defaults.
 struct RaytraceOptions
 {
@@ -65,6 +83,7 @@ struct RaytraceOptions
     DebugOutput debug = DebugOutput::Off;
     /// Speed-ups compiled out (disable=), each once, in allTracerSpeedUps() order.
     std::vector<TracerSpeedUp> disabled;
+    FloorOption floor;
 };
 
 constexpr int minimumDepth = 0;
@@ -78,12 +97,14 @@ const char* intersectionMethodName(IntersectionMethod method);
 const char* debugOutputName(DebugOutput output);
 const char* accelerationStructureName(AccelerationStructure accel);
 const char* tracerSpeedUpName(TracerSpeedUp speedUp);
+const char* floorPatternName(FloorPattern pattern);
 /// Every value, in OptionValues.def order: the runtime keys cycle modes and methods in it.
 const std::vector<RenderMode>& allRenderModes();
 const std::vector<IntersectionMethod>& allIntersectionMethods();
 const std::vector<AccelerationStructure>& allAccelerationStructures();
 const std::vector<DebugOutput>& allDebugOutputs();
 const std::vector<TracerSpeedUp>& allTracerSpeedUps();
+const std::vector<FloorPattern>& allFloorPatterns();
 /// The values joined by `separator`, e.g. "bvh|spheres" or "bvh, spheres".
 std::string joinedNames(const std::vector<RenderMode>& values, const std::string& separator);
 std::string joinedNames(const std::vector<IntersectionMethod>& values,
@@ -92,6 +113,7 @@ std::string joinedNames(const std::vector<AccelerationStructure>& values,
                         const std::string& separator);
 std::string joinedNames(const std::vector<DebugOutput>& values, const std::string& separator);
 std::string joinedNames(const std::vector<TracerSpeedUp>& values, const std::string& separator);
+std::string joinedNames(const std::vector<FloorPattern>& values, const std::string& separator);
 
 /// The int a value's uniform carries to the shaders: its position in OptionValues.def.
 constexpr int shaderCode(RenderMode mode)
@@ -137,8 +159,9 @@ bool applyRaytraceOptions(const std::string& text, RaytraceOptions& options, std
 /// Every setting spelled as an option string that applyRaytraceOptions parses back to the same
 /// settings: "depth=4 mode=fixed-reflective method=watertight accel=bvh debug=off", then
 /// disable=NAME for each speed-up compiled out, then each reflect= rule in order (the coefficient
-/// as the shortest decimal that reads back to the same float), then "stats" when set. The tools
-/// print it, so that their settings can be compared.
+/// as the shortest decimal that reads back to the same float), then floor=COEF (":plain" added
+/// for that pattern) when a floor is present, then "stats" when set. The tools print it, so that
+/// their settings can be compared.
 std::string describeRaytraceOptions(const RaytraceOptions& options);
 
 /// True when `text` looks like raytrace parameters rather than a file extension: every

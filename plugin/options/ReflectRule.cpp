@@ -1,7 +1,6 @@
 #include "options/ReflectRule.h"
 
-#include <charconv>
-#include <cmath>
+#include "options/Coefficient.h"
 
 namespace osgrt
 {
@@ -40,25 +39,16 @@ bool parseReflectRule(const std::string& text, ReflectRule& rule, std::string& e
         return false;
     }
 
-    // std::from_chars is locale-independent (strtod would read "0,5" under a German locale) and
-    // reports where it stopped, so "0.5x" is rejected rather than read as 0.5.
-    double value = 0.0;
-    const char* begin = number.data();
-    const char* end = begin + number.size();
-    const std::from_chars_result parsed = std::from_chars(begin, end, value);
-    if (parsed.ec != std::errc() || parsed.ptr != end)
+    float value = 0.0f;
+    std::string reason;
+    if (!parseCoefficient(number, value, reason))
     {
-        error = failure(text, "COEF '" + number + "' is not a number");
-        return false;
-    }
-    if (!std::isfinite(value) || value < 0.0 || value > 1.0)
-    {
-        error = failure(text, "COEF " + number + " is outside [0,1]");
+        error = failure(text, reason);
         return false;
     }
 
     rule.nameGlob = glob;
-    rule.coefficient = static_cast<float>(value);
+    rule.coefficient = value;
     return true;
 }
 

@@ -9,6 +9,7 @@ set(collect_tests
   stateset_override_and_protected_rules
   reflection_coefficient_inheritance_and_rules
   reflect_rule_parsing_and_globs
+  floor_option_parsing_and_round_trip
   lights_in_world_and_viewer_headlight
   empty_and_untriangulated_scenes
   sample_models_give_plausible_counts

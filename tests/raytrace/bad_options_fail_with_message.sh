@@ -26,6 +26,14 @@ check "raytrace option 'depth=x': depth must be an integer" "$scene.depth=x.rayt
 check "raytrace option 'method=moller': method must be one of barycentric\|" \
     "$scene.method=moller.raytrace"
 check "unknown raytrace option 'bogus=1'" "$scene.depth=2,bogus=1.raytrace"
+# floor=COEF[:PATTERN]: one message naming the file, the option and what is wrong with it.
+floor="floor must be COEF\\[:checker\\|plain\\]\\|off with COEF in \\[0,1\\]"
+check "osgdb_raytrace: .*default\.osgt: options: raytrace option 'floor=abc': $floor \(COEF 'abc' is not a number\)" \
+    "$scene.raytrace" "floor=abc"
+check "osgdb_raytrace: .*default\.osgt: options: raytrace option 'floor=2': $floor \(COEF 2 is outside \[0,1\]\)" \
+    "$scene.floor=2.raytrace"
+check "osgdb_raytrace: .*default\.osgt: options: raytrace option 'floor=0\.5:shiny': $floor \(PATTERN 'shiny' is not one of checker\|plain\)" \
+    "$scene.floor=0.5:shiny.raytrace"
 # A missing model is named (osgrt-render exits 3: not found).
 sh "$expect" 3 "osgdb_raytrace: .*no-such-model\.osgt: load: cannot find the model file" "$render" \
     "$(dirname "$scene")/no-such-model.osgt.depth=2.raytrace" -o "$work/x.exr" || status=1

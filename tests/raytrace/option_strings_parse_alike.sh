@@ -65,6 +65,12 @@ check "depth=3,mode=shader-all,method=geometric accel=spheres debug=first-hit st
 check " , depth=1 ,,	mode=fixed-all " \
     "depth=1 mode=fixed-all method=watertight accel=bvh debug=off"
 check "reflect=a:b:0.3 depth=8" "depth=8 $defaults reflect=a:b:0.3"
+check "floor=0.5,reflect=a:0.25" "depth=4 $defaults reflect=a:0.25 floor=0.5"
+check "floor=0.3:plain stats floor=.75:checker" "depth=4 $defaults floor=0.75 stats"
+check "floor=1:plain" "depth=4 $defaults floor=1:plain"
+check "floor=0.5 floor=off" "depth=4 $defaults"
+check "floor=2"
+check "floor=0.5:shiny"
 check "depth=9"
 check "depth=-1"
 check "depth"
