@@ -2,6 +2,7 @@
 add_subdirectory(messages)
 add_subdirectory(options)
 add_subdirectory(collect)
+add_subdirectory(floor)
 add_subdirectory(accel)
 add_subdirectory(pack)
 add_subdirectory(shadersource)
@@ -14,7 +15,8 @@ add_library(osgdb_raytrace MODULE ReaderWriterRaytrace.cpp)
 target_link_libraries(osgdb_raytrace PRIVATE osgRaytrace::keys osgRaytrace::graph
                                               osgRaytrace::options osgRaytrace::pack
                                               osgRaytrace::accel
-                                              osgRaytrace::collect osgRaytrace::shadersource
+                                              osgRaytrace::collect osgRaytrace::floor
+                                              osgRaytrace::shadersource
                                               osgRaytrace::messages
                                               osgRaytrace::osg)
 set_target_properties(osgdb_raytrace PROPERTIES

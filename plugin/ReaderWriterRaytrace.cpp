@@ -4,6 +4,7 @@
 // pack (stage 3) -> the two-pass graph (stage 4) with pass 2's shaders and the runtime keys.
 
 #include "collect/SceneCollector.h"
+#include "floor/GroundPlane.h"
 #include "graph/RaytraceGraph.h"
 #include "graph/RaytraceProgram.h"
 #include "keys/RaytraceKeyHandler.h"
@@ -54,6 +55,10 @@ public:
         supportsOption("reflect=<NAME_GLOB:COEF>", "Make nodes and drawables whose name matches "
                                                    "the glob reflective with COEF in [0,1] "
                                                    "(repeatable)");
+        supportsOption("floor=<COEF[:" + osgrt::joinedNames(osgrt::allFloorPatterns(), "|") +
+                           "]|off>",
+                       "Add a ground plane reflecting with COEF in [0,1] under the model's "
+                       "bounding box, checker-textured unless :plain (default off)");
         supportsOption("stats", "Print the packed scene's sizes");
         supportsOption("debug=<" + osgrt::joinedNames(osgrt::allDebugOutputs(), "|") + ">",
                        std::string("Pass 2 writes, unblended, per mirror pixel its first "
@@ -105,6 +110,18 @@ public:
                            "the model file loads nothing (no plugin reads it, or it is malformed)");
         }
 
+        // floor= goes in before stage 1, so that the floor is part of the scene as any drawable
+        // of the model's is (osgrt-reference adds the same one).
+        if (settings.floor.present)
+        {
+            osg::ref_ptr<osg::Group> withFloor =
+                osgrt::addGroundPlane(*model, settings.floor, error);
+            if (withFloor)
+                model = withFloor;
+            else
+                warn(modelFile, LoaderStage::Load, error);
+        }
+
         osgrt::CollectOptions collectOptions;
         collectOptions.reflectRules = settings.reflectRules;
         const osgrt::CollectedScene collected = osgrt::collectScene(*model, collectOptions);
@@ -119,8 +136,9 @@ public:
         if (collected.reflectiveDrawableCount() == 0)
         {
             notice(modelFile, LoaderStage::Collect,
-                   "no reflective object (mark nodes with ReflectionCoefficient user data or use "
-                   "reflect=NAME_GLOB:COEF); returning the model unchanged");
+                   std::string("no reflective object (mark nodes with ReflectionCoefficient user "
+                               "data or use reflect=NAME_GLOB:COEF); returning the model ") +
+                       (settings.floor.present ? "on its floor, not raytraced" : "unchanged"));
             return model;
         }
 

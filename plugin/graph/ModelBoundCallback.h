@@ -13,7 +13,8 @@ namespace osgrt
 /// union of its children's spheres, each transformed separately, so a rotated model would get a
 /// different (larger) sphere on the root: osgviewer's home view, computed from that sphere,
 /// would move as soon as `.raytrace` is added. Pass 2's geometry lies inside the model's, so the
-/// model's sphere still bounds everything the root draws.
+/// model's sphere still bounds everything the root draws, except a floor= ground plane: its group
+/// reports the model's sphere alone and turns culling off above it (floor/GroundPlane.h).
 class ModelBoundCallback : public osg::Node::ComputeBoundingSphereCallback
 {
 public:

@@ -9,6 +9,7 @@
 
 #include "cli/ArgumentCursor.h"
 #include "collect/SceneCollector.h"
+#include "floor/GroundPlane.h"
 #include "options/RaytraceOptions.h"
 
 #include <osgDB/FileNameUtils>
@@ -50,7 +51,7 @@ int run(const osgrt::reference::ReferenceOptions& options)
                                     "the original scene (reflect= rules go in -O)");
 
     // -O is read by the plugin's own parser, so a string means here what it means to the
-    // plugin; the tracer uses its reflect= rules and a depth= (which replaces --depth).
+    // plugin; the tracer uses its reflect= rules, floor= and a depth= (which replaces --depth).
     osgrt::RaytraceOptions settings;
     settings.depth = options.maxDepth;
     std::string error;
@@ -77,6 +78,17 @@ int run(const osgrt::reference::ReferenceOptions& options)
             update.setTraversalNumber(stamp->getFrameNumber());
             scene->accept(update);
         }
+    }
+
+    // The plugin's floor (floor/GroundPlane.h), so that both trace the same scene; it reports
+    // the model's bound, so the home view is the model's here as there.
+    if (settings.floor.present)
+    {
+        osg::ref_ptr<osg::Group> withFloor = osgrt::addGroundPlane(*scene, settings.floor, error);
+        if (withFloor)
+            scene = withFloor;
+        else
+            std::cerr << program << ": warning: " << error << std::endl;
     }
 
     ViewerCamera camera;

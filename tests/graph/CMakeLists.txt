@@ -17,3 +17,10 @@ target_link_libraries(graph_scene_feature_defines_follow_scene PRIVATE
   osgRaytrace::graph osgrt_pack_test_support)
 osgrt_add_test(NAME graph.scene_feature_defines_follow_scene
   COMMAND graph_scene_feature_defines_follow_scene LABELS graph TIMEOUT 120)
+
+add_executable(graph_floor_lies_under_model_and_keeps_home_view
+  floor_lies_under_model_and_keeps_home_view.cpp)
+target_link_libraries(graph_floor_lies_under_model_and_keeps_home_view PRIVATE
+  osgRaytrace::graph osgRaytrace::floor osgrt_pack_test_support)
+osgrt_add_test(NAME graph.floor_lies_under_model_and_keeps_home_view
+  COMMAND graph_floor_lies_under_model_and_keeps_home_view LABELS graph TIMEOUT 120)
