@@ -306,6 +306,38 @@ foreach(model
     NEEDS_FORK LABELS raytrace)
 endforeach()
 
+# floor= under real models ($OSGRT_SHARED_DATA; skipped without it): test name, model, floor=
+# value, the fraction of mirror pixels allowed off the reference and the fraction that must show
+# the model (see the script; measured on llvmpipe: cow 0 off and 16.6% model, with either pattern;
+# dumptruck 0.03% off, 41.7% model).
+foreach(case
+    "cow|cow|0.5|0.01|0.12"
+    "cow_plain|cow|0.7:plain|0.01|0.12"
+    "dumptruck|dumptruck|0.6|0.01|0.3")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 model)
+  list(SUBLIST parts 2 -1 arguments)
+  osgrt_add_test(NAME raytrace_floor_under_${name}_reflects_like_reference
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/floor_reflects_model_like_reference.sh"
+            $<TARGET_FILE:osgrt-render> $<TARGET_FILE:osgrt-reference>
+            $<TARGET_FILE:masked_difference_check> $<TARGET_FILE:image_statistics_check>
+            "${model}.osgt" ${arguments}
+    NEEDS_FORK LABELS raytrace)
+endforeach()
+
+# Every reflection ray missing: the GL floor must be found reflecting no model, while the
+# reference's still does.
+osgrt_add_mutation_test(NAME mutation.raytrace_floor_under_cow.reflection_rays_miss
+  SHADER scene_trace.glsl "s/return traverseBvh(origin, direction, hit)/return false/"
+  EXPECT "^FAIL: the GL floor reflects no model" "^FAIL: the reflections are not the reference's"
+  REJECT "^FAIL: the reference's floor reflects no model" "^FAIL: the floor changed"
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/floor_reflects_model_like_reference.sh"
+          $<TARGET_FILE:osgrt-render> $<TARGET_FILE:osgrt-reference>
+          $<TARGET_FILE:masked_difference_check> $<TARGET_FILE:image_statistics_check>
+          cow.osgt 0.5 0.01 0.12
+  NEEDS_FORK)
+
 # The fork's osgviewer under Xvfb (skipped without Xvfb or xdotool).
 osgrt_add_test(NAME raytrace_osgviewer_shows_mirrors_under_xvfb
   COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/osgviewer_shows_mirrors_under_xvfb.sh"

@@ -1,13 +1,14 @@
 // masked_difference_check: compares an image with another image (or with one solid colour)
 // separately inside and outside a mask, e.g. the mirror mask osgrt-reference writes.
 //
-//   masked_difference_check A.exr (B.exr | --solid r,g,b | --blend PASS1.exr REFLECTION.exr)
-//       --mask M.exr [--erode N] [--threshold t] [--inside-at-least f] [--inside-at-most f]
-//       [--outside-at-most f] [--list N]
+//   masked_difference_check A.exr (B.exr | --solid r,g,b | --blend PASS1.exr REFLECTION.exr |
+//       --blend-solid PASS1.exr r,g,b,k) --mask M.exr [--erode N] [--threshold t]
+//       [--inside-at-least f] [--inside-at-most f] [--outside-at-most f] [--list N]
 //
 // --blend compares with what pass 2 of the fixed-lighting modes should give over a pass-1
 // image: (1 - A) PASS1 + A RGB of osgrt-reference's --reflection image
-// (docs/shading-model.md §8).
+// (docs/shading-model.md §8). --blend-solid blends one colour with one k instead, e.g. what a
+// mirror reflecting only the clear colour would show.
 //
 // A pixel "differs" when its error e = max |A - B| over R, G, B (reference/image/ImageMetrics.h,
 // as osgrt-diff measures it) exceeds t (default 0.01). --erode N drops
@@ -38,6 +39,8 @@ struct Arguments
     std::string a, b, mask, blendPass1, blendReflection;
     bool solid = false;
     float colour[3] = {0, 0, 0};
+    bool blendSolid = false;
+    float blendColour[4] = {0, 0, 0, 0};
     int erode = 0;
     int list = 0;
     float threshold = 0.01f;
@@ -59,6 +62,14 @@ bool parse(int argc, char** argv, Arguments& args)
         {
             args.blendPass1 = argv[++i];
             args.blendReflection = argv[++i];
+        }
+        else if (arg == "--blend-solid" && i + 2 < argc)
+        {
+            args.blendPass1 = argv[++i];
+            args.blendSolid =
+                std::sscanf(argv[++i], "%f,%f,%f,%f", &args.blendColour[0], &args.blendColour[1],
+                            &args.blendColour[2], &args.blendColour[3]) == 4;
+            if (!args.blendSolid) return false;
         }
         else if (arg == "--mask" && (value = next()))
             args.mask = value;
@@ -89,13 +100,19 @@ bool parse(int argc, char** argv, Arguments& args)
     return true;
 }
 
-/// (1 - A) pass1 + A RGB of the reflection image, into `out`.
-bool blendedImage(const std::string& pass1File, const std::string& reflectionFile, FloatImage& out,
-                  std::string& error)
+/// (1 - A) pass1 + A RGB of the reflection image (or of the solid colour r,g,b,A), into `out`.
+bool blendedImage(const Arguments& args, FloatImage& out, std::string& error)
 {
     FloatImage pass1, reflection;
-    if (!osgrt::reference::readRgbaExr(pass1File, pass1, error) ||
-        !osgrt::reference::readRgbaExr(reflectionFile, reflection, error))
+    if (!osgrt::reference::readRgbaExr(args.blendPass1, pass1, error)) return false;
+    if (args.blendSolid)
+    {
+        reflection = osgrt::reference::solidImage(pass1.width(), pass1.height(), args.blendColour);
+        for (int y = 0; y < reflection.height(); ++y)
+            for (int x = 0; x < reflection.width(); ++x)
+                reflection.at(x, y, 3) = args.blendColour[3];
+    }
+    else if (!osgrt::reference::readRgbaExr(args.blendReflection, reflection, error))
         return false;
     if (pass1.width() != reflection.width() || pass1.height() != reflection.height())
     {
@@ -143,7 +160,7 @@ int main(int argc, char** argv)
     if (!parse(argc, argv, args))
     {
         std::cerr << "usage: masked_difference_check A.exr (B.exr | --solid r,g,b | --blend "
-                     "PASS1.exr REFLECTION.exr) --mask M.exr "
+                     "PASS1.exr REFLECTION.exr | --blend-solid PASS1.exr r,g,b,k) --mask M.exr "
                      "[--erode N] [--threshold t] [--inside-at-least f] [--inside-at-most f] "
                      "[--outside-at-most f]\n";
         return 2;
@@ -157,7 +174,7 @@ int main(int argc, char** argv)
         std::cerr << "masked_difference_check: " << error << "\n";
         return 2;
     }
-    if (!args.blendPass1.empty() && !blendedImage(args.blendPass1, args.blendReflection, b, error))
+    if (!args.blendPass1.empty() && !blendedImage(args, b, error))
     {
         std::cerr << "masked_difference_check: " << error << "\n";
         return 2;
