@@ -21,6 +21,17 @@ ReferenceParse parseReferenceOptions(int argc, char** argv, ReferenceOptions& op
             args.text(options.outputFile, "an OpenEXR file name, e.g. ref.exr");
         else if (args.is("--mask"))
             args.text(options.maskFile, "an OpenEXR file name");
+        else if (args.is("--interior"))
+            args.text(options.interiorFile, "an OpenEXR file name");
+        else if (args.is("--spp"))
+        {
+            long count = 0;
+            if (args.wholeNumber(count, 1, SubPixelPattern::maxSamplesPerPixel,
+                                 SubPixelPattern::validCountText()) &&
+                !SubPixelPattern::isValidCount(int(count)))
+                args.reject(std::to_string(count), "expected " + SubPixelPattern::validCountText());
+            options.samplesPerPixel = int(count);
+        }
         else if (args.is("--first-hit"))
             args.text(options.firstHitFile, "an OpenEXR file name");
         else if (args.is("--reflection"))
@@ -63,7 +74,8 @@ std::string referenceUsage()
     std::ostringstream text;
     text << "Usage: osgrt-reference FILE -o out.exr [--size WxH]\n"
             "                       [--camera ex,ey,ez,cx,cy,cz,ux,uy,uz | --home] [--depth N]\n"
-            "                       [--mask mask.exr] [--first-hit hit.exr]\n"
+            "                       [--spp N] [--mask mask.exr] [--interior interior.exr]\n"
+            "                       [--first-hit hit.exr]\n"
             "                       [--reflection refl.exr] [--reflection-first-hit rhit.exr]\n"
             "                       [-O \"options\"] [--time T]\n"
             "\n"
@@ -78,7 +90,14 @@ std::string referenceUsage()
             "  --depth N         reflection bounces, 0.."
          << ReferenceOptions::maxDepthLimit
          << " (default 5; 0: no reflections)\n"
-            "  --mask FILE       R,G,B = 1 where the primary hit is reflective\n"
+            "  --spp N           samples per pixel, a square number in 1.."
+         << SubPixelPattern::maxSamplesPerPixel
+         << " (default 1:\n"
+            "                    the pixel centre); N > 1: the mean of sqrt(N) x sqrt(N)\n"
+            "                    strata, each jittered (fixed seed), for the image only\n"
+            "  --mask FILE       R,G,B = 1 where the primary hit is reflective (pixel centre)\n"
+            "  --interior FILE   R,G,B = 1 where all N sub-samples hit the same mirror and\n"
+            "                    then the same drawables along the reflection path\n"
             "  --first-hit FILE  channels drawable, triangle, t of the primary hit (-1: none)\n"
             "  --reflection FILE RGB = traced reflection, A = coefficient (what pass 2 blends)\n"
             "  --reflection-first-hit FILE\n"

@@ -103,16 +103,19 @@ int run(const osgrt::reference::ReferenceOptions& options)
         std::cout << program << ": " << notice << std::endl;
 
     const auto start = std::chrono::steady_clock::now();
-    const ReferenceImages images = renderReference(collected, camera, settings.depth);
+    const ReferenceImages images =
+        renderReference(collected, camera, settings.depth, options.samplesPerPixel);
     const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
     std::cout << program << ": traced " << camera.width() << "x" << camera.height() << ", depth "
-              << settings.depth << ", in " << seconds.count() << " s" << std::endl;
+              << settings.depth << ", " << options.samplesPerPixel << " spp, in " << seconds.count()
+              << " s" << std::endl;
     for (const std::string& warning : images.warnings)
         std::cerr << program << ": warning: " << warning << std::endl;
 
     const std::pair<const std::string*, const FloatImage*> outputs[] = {
         {&options.outputFile, &images.colour},
         {&options.maskFile, &images.reflectiveMask},
+        {&options.interiorFile, &images.interiorMask},
         {&options.firstHitFile, &images.firstHit},
         {&options.reflectionFile, &images.reflection},
         {&options.reflectionFirstHitFile, &images.reflectionFirstHit}};

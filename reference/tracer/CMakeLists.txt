@@ -4,8 +4,10 @@ add_library(osgrt_reference_tracer STATIC
   FixedFunctionLighting.cpp
   LightPlacement.cpp
   MaterialColours.cpp
+  PathSignature.cpp
   ReferenceRenderer.cpp
   ReflectionTracer.cpp
+  SubPixelPattern.cpp
   SurfacePoint.cpp
   SurfaceShader.cpp
   TexEnvFunction.cpp

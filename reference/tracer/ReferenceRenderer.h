@@ -15,7 +15,8 @@ namespace osgrt::reference
 /// Everything one reference render produces; every image is width x height, row 0 on top.
 struct ReferenceImages
 {
-    /// R, G, B, A: the final pixel. Per pixel, with the primary ray's hit at depth 0:
+    /// R, G, B, A: the final pixel (the mean of its sub-samples when supersampled). Per sample,
+    /// with the primary ray's hit at depth 0:
     ///   no hit:       the clear colour (alpha 1 too)
     ///   k0 > 0 and maxDepth >= 1:
     ///                 RGB = (1 - k0) local0 + k0 trace(reflected, 1)
@@ -25,6 +26,13 @@ struct ReferenceImages
     FloatImage colour;
     /// R, G, B = 1 where the primary hit's drawable is reflective (k > 0), else 0; A = 1.
     FloatImage reflectiveMask;
+    /// R, G, B = 1 where the pixel is mirror interior, else 0; A = 1. Interior: every
+    /// sub-sample (the centre alone without supersampling) follows the same path of drawables
+    /// (pathDrawables: the same mirror hit first, the same drawable hit by its reflection ray,
+    /// and so on down to the depth limit), whose first drawable reflects and whose first
+    /// reflection ray hits a drawable. What differs across such a pixel is shading (texture
+    /// filtering), not a geometric edge, which one sample per pixel cannot resolve anyway.
+    FloatImage interiorMask;
     /// "drawable", "triangle", "t": the primary hit (CollectedScene drawable index, triangle
     /// within it, distance from the eye along the unit ray); -1 in all three where nothing is hit.
     FloatImage firstHit;
@@ -44,10 +52,13 @@ struct ReferenceImages
     std::vector<std::string> warnings;
 };
 
-/// Ray traces `scene` as seen by `camera`, one primary ray per pixel centre, with at most
-/// `maxDepth` reflection bounces (docs/shading-model.md).
+/// Ray traces `scene` as seen by `camera` with at most `maxDepth` reflection bounces
+/// (docs/shading-model.md). `samplesPerPixel` (SubPixelPattern::isValidCount) = 1: one primary
+/// ray through each pixel centre; N > 1: `colour` is the mean of N stratified, jittered
+/// sub-samples (a box filter over the pixel square), each traced as the one sample is, while the
+/// other images still describe the pixel-centre ray.
 ReferenceImages renderReference(const CollectedScene& scene, const ViewerCamera& camera,
-                                int maxDepth);
+                                int maxDepth, int samplesPerPixel = 1);
 
 } // namespace osgrt::reference
 

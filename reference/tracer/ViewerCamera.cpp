@@ -69,8 +69,13 @@ osg::Vec3d ViewerCamera::eyeDirectionToWorld(const osg::Vec3d& eyeDirection) con
 
 Ray ViewerCamera::primaryRay(int column, int row) const
 {
-    const double xNdc = 2.0 * (column + 0.5) / _width - 1.0;
-    const double yNdc = 1.0 - 2.0 * (row + 0.5) / _height;
+    return primaryRayAt(column + 0.5, row + 0.5);
+}
+
+Ray ViewerCamera::primaryRayAt(double imageX, double imageY) const
+{
+    const double xNdc = 2.0 * imageX / _width - 1.0;
+    const double yNdc = 1.0 - 2.0 * imageY / _height;
     // osg::Vec4d * Matrixd is the row-vector product; divide by w to leave clip space.
     const osg::Vec4d nearPoint = osg::Vec4d(xNdc, yNdc, -1.0, 1.0) * _inverseProjection;
     osg::Vec3d eyeDirection(nearPoint.x() / nearPoint.w(), nearPoint.y() / nearPoint.w(),

@@ -61,6 +61,10 @@ public:
     /// near plane it projects from; for a perspective projection the ray from the eye-space origin
     /// through it is the line of points that rasterize at that pixel centre.
     Ray primaryRay(int column, int row) const;
+    /// The same for any point of the image: (imageX, imageY) in pixels from the image's top-left
+    /// corner, x right and y down, so that primaryRay(c, r) = primaryRayAt(c + 1/2, r + 1/2).
+    /// Sub-pixel samples (SubPixelPattern) go through here.
+    Ray primaryRayAt(double imageX, double imageY) const;
 
 private:
     int _width = 0;

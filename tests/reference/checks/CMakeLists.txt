@@ -15,6 +15,7 @@ set(in_process_tests
   lit_sphere_matches_analytic_normals
   mirror_blends_emissive_wall_front_and_back
   facing_mirrors_sum_geometric_series
+  supersampling_averages_pixel_area
   primary_rays_follow_osgviewer_camera
   texture_sampling_and_texenv_follow_gl_tables)
 foreach(test IN LISTS in_process_tests)
@@ -104,6 +105,10 @@ reference_cli_failure_test(cli_rejects_raytrace_wrapper 2
 reference_cli_failure_test(cli_rejects_depth_beyond_limit 2
   "bad --depth '65': expected a whole number in 0\\.\\.64" "${lit_quad}" -o "${work}/x.exr" --depth 65)
 reference_cli_failure_test(cli_requires_an_output 2 "no output given" "${lit_quad}")
+reference_cli_failure_test(cli_rejects_non_square_spp 2
+  "bad --spp '8': expected a square number of samples per pixel in 1\\.\\.1024" "${lit_quad}" -o "${work}/x.exr" --spp 8)
+reference_cli_failure_test(cli_rejects_spp_beyond_limit 2
+  "bad --spp '2048': expected a square number" "${lit_quad}" -o "${work}/x.exr" --spp 2048)
 reference_cli_failure_test(cli_rejects_malformed_reflect_rule 2
   "reflect=mirror" "${lit_quad}" -o "${work}/x.exr" -O "reflect=mirror")
 reference_cli_failure_test(cli_reports_unwritable_output 7

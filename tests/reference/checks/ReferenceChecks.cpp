@@ -22,14 +22,15 @@ osgrt::reference::CameraRequest lookAt(const osg::Vec3d& eye, const osg::Vec3d& 
 }
 
 InProcessRender renderInProcess(osg::Node& root, const osgrt::reference::CameraRequest& request,
-                                int maxDepth)
+                                int maxDepth, int samplesPerPixel)
 {
     InProcessRender render;
     std::string error;
     if (!osgrt::reference::ViewerCamera::create(root, request, render.camera, error))
         throw std::runtime_error(error);
     render.collected = osgrt::collectScene(root);
-    render.images = osgrt::reference::renderReference(render.collected, render.camera, maxDepth);
+    render.images = osgrt::reference::renderReference(render.collected, render.camera, maxDepth,
+                                                      samplesPerPixel);
     return render;
 }
 

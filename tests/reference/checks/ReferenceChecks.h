@@ -35,7 +35,7 @@ struct InProcessRender
     osgrt::reference::ReferenceImages images;
 };
 InProcessRender renderInProcess(osg::Node& root, const osgrt::reference::CameraRequest& request,
-                                int maxDepth);
+                                int maxDepth, int samplesPerPixel = 1);
 
 /// Channels 0..3 of pixel (x, row), row 0 on top.
 osg::Vec4d pixel(const osgrt::reference::FloatImage& image, int x, int row);
