@@ -99,7 +99,7 @@ function(osgrt_add_mutation_test)
     ${fork} LABELS mutation TIMEOUT ${timeout})
 endfunction()
 
-foreach(dir fork gl collect reference flip accel pack graph raytrace bench soak intersection embree cli mutation runner kit view device packaging)
+foreach(dir fork gl collect reference texture-lod flip accel pack graph raytrace bench soak intersection embree cli mutation runner kit view device packaging)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()
