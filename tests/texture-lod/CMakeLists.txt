@@ -8,6 +8,13 @@ if(NOT TARGET osgrt-mirror-measure)
   return()
 endif()
 
+add_executable(texture_lod_mirror_measures_known_values mirror_measures_known_values.cpp)
+target_include_directories(texture_lod_mirror_measures_known_values PRIVATE
+  "${PROJECT_SOURCE_DIR}/tests/collect")
+target_link_libraries(texture_lod_mirror_measures_known_values PRIVATE osgrt_mirror_measures)
+osgrt_add_test(NAME texture_lod.mirror_measures_known_values
+  COMMAND texture_lod_mirror_measures_known_values LABELS reference texture-lod TIMEOUT 60)
+
 osgrt_add_test(NAME texture_lod.references_match_tracer
   COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/references_match_tracer.sh" "${PROJECT_SOURCE_DIR}"
   LABELS reference texture-lod TIMEOUT 60)
