@@ -49,6 +49,7 @@ std::string CollectedScene::summary() const
         {"nested cameras skipped", stats.camerasSkipped},
         {"invalid ReflectionCoefficient values", stats.invalidReflectionValues},
         {"lights replaced", stats.lightsReplaced},
+        {"cycles cut", stats.cyclesCut},
     };
     for (const auto& detail : details)
         if (detail.second != 0) out << "; " << detail.first << ": " << detail.second;

@@ -182,6 +182,9 @@ struct CollectStats
     unsigned int invalidReflectionValues = 0;
     /// Scene lights that a later LightSource with the same light number replaced.
     unsigned int lightsReplaced = 0;
+    /// Children that are also an ancestor (a cycle: a graph built in code, or read by a stock
+    /// OSG reader from a file whose UniqueID references point back up): not entered again.
+    unsigned int cyclesCut = 0;
 };
 
 /// The output of stage 1: everything the packing, BVH, shader and reference stages consume.

@@ -44,6 +44,20 @@ void SceneCollector::enter(osg::Node& node)
     _coefficients.push_back(own ? *own : _coefficients.back());
 }
 
+void SceneCollector::traverse(osg::Node& node)
+{
+    // The path ends with node itself (accept() pushed it); a second entry above is a cycle.
+    const osg::NodePath& path = getNodePath();
+    if (std::count(path.begin(), path.end(), &node) > 1)
+    {
+        ++_scene.stats.cyclesCut;
+        _scene.warnings.push_back(
+            describe(node) + " is its own descendant (a cycle in the graph): not entered again");
+        return;
+    }
+    osg::NodeVisitor::traverse(node);
+}
+
 void SceneCollector::leave()
 {
     _updateCallbackAbove.pop_back();

@@ -79,6 +79,9 @@ public:
 private:
     void enter(osg::Node& node);
     void leave();
+    /// osg::NodeVisitor::traverse, except into a node that is already on the path above
+    /// (a cycle), where every traversal would recurse until the stack overflows.
+    void traverse(osg::Node& node);
     void collectDrawable(osg::Drawable& drawable);
 
     CollectOptions _options;

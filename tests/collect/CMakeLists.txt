@@ -13,7 +13,8 @@ set(collect_tests
   lights_in_world_and_viewer_headlight
   empty_and_untriangulated_scenes
   sample_models_give_plausible_counts
-  moving_transforms_marked_movable)
+  moving_transforms_marked_movable
+  cyclic_graphs_cut_once)
 
 foreach(test IN LISTS collect_tests)
   add_executable(collect_${test} ${test}.cpp)
