@@ -10,7 +10,7 @@ target_include_directories(osgrt_fuzz_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(osgrt_fuzz_support PUBLIC osgRaytrace::options osgRaytrace::pack osgRaytrace::accel
                                                 osgRaytrace::collect osgRaytrace::osg)
 
-set(fuzz_targets options_parser scene_graph bvh_builder osgt_reader osgb_reader)
+set(fuzz_targets options_parser scene_graph bvh_builder osgt_reader osgb_reader osg_reader)
 
 add_custom_target(osgrt_fuzzers)
 foreach(target IN LISTS fuzz_targets)
