@@ -1,12 +1,12 @@
 # Tests that prove the OpenSceneGraph fork's patches (osg-patches/) apply cleanly, keep
 # Debian's ABI, and change what they claim, next to tests that show the stock behaviour.
 
-foreach(tool exr_roundtrip_check exr_screenshot_check exr_8bit_write_probe)
+foreach(tool exr_roundtrip_check exr_screenshot_check exr_8bit_write_probe osg_reader_probe)
   add_executable(${tool} ${tool}.cpp)
   target_link_libraries(${tool} PRIVATE osgRaytrace::osg ${CMAKE_DL_LIBS})
 endforeach()
-# The probe runs against either OSG, chosen by LD_LIBRARY_PATH, so it gets no RPATH.
-set_target_properties(exr_8bit_write_probe PROPERTIES SKIP_BUILD_RPATH ON)
+# The probes run against either OSG, chosen by LD_LIBRARY_PATH, so they get no RPATH.
+set_target_properties(exr_8bit_write_probe osg_reader_probe PROPERTIES SKIP_BUILD_RPATH ON)
 
 set(here "${CMAKE_CURRENT_SOURCE_DIR}")
 
@@ -27,6 +27,10 @@ osgrt_add_test(NAME exr_plugin_missing_or_broken_on_stock_osg
   COMMAND sh "${here}/exr_plugin_missing_or_broken_on_stock_osg.sh"
           $<TARGET_FILE:exr_8bit_write_probe>
   LABELS fork TIMEOUT 60)
+
+osgrt_add_test(NAME osg_readers_refuse_hostile_files
+  COMMAND sh "${here}/osg_readers_refuse_hostile_files.sh" $<TARGET_FILE:osg_reader_probe>
+  LABELS fork TIMEOUT 400)
 
 osgrt_add_test(NAME fork_abi_matches_debian NEEDS_FORK
   COMMAND sh "${here}/fork_abi_matches_debian.sh"

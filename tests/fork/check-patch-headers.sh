@@ -41,7 +41,9 @@ for p in $entries; do
 done
 
 # Every file beside series (but a README) must be in series, or it is a forgotten patch.
+# Folders (pending/) are series of their own, checked by their own call.
 for f in "$dir"/*; do
+  [ -d "$f" ] && continue
   name=$(basename "$f")
   case $name in series | README | README.md) continue ;; esac
   echo "$entries" | grep -qxF "$name" || fail "$name is in $dir but not in series"

@@ -1,5 +1,5 @@
 #!/bin/sh
-# every_patch_has_a_test: each patch in osg-patches/series must be named, by its file name,
+# every_patch_has_a_test: each patch in osg-patches/series (and pending/series) must be named, by its file name,
 # in a file under tests/ (a comment in the test that proves it), so no patch goes untested
 # and a reader of a test knows which patch it guards.
 set -eu
@@ -10,7 +10,10 @@ series="$source_dir/osg-patches/series"
 self="$here/$(basename "$0")"
 
 status=0
-for p in $(sed -e 's/#.*//' "$series" | awk 'NF { print $1 }'); do
+# osg-patches/pending/series (not yet packaged) is held to the same rule.
+pending="$source_dir/osg-patches/pending/series"
+[ -f "$pending" ] || pending=""
+for p in $(sed -e 's/#.*//' "$series" $pending | awk 'NF { print $1 }'); do
   # This script names no patch itself, but skip it anyway so it can never vouch for one.
   tests=$(grep -rlF -- "$p" "$source_dir/tests" | while read -r f; do
             [ "$(cd "$(dirname "$f")" && pwd)/$(basename "$f")" = "$self" ] || echo "${f#"$source_dir"/}"

@@ -7,6 +7,8 @@
 # debian/patches/series goes first (as dpkg-source applies it for tools/build-osg-fork.sh);
 # Debian's hunks may land at offsets, ours still may not. Both tools must produce the same tree.
 # The patch directory's DEP-3 headers and series are checked first (check-patch-headers.sh).
+# osg-patches/pending/series (reader hardening not yet packaged, pending/README.md) must apply
+# exactly on top of the series too, with the same header rules.
 # Usage: patch_series_applies.sh pristine|debian
 set -eu
 
@@ -26,6 +28,9 @@ trap 'exit 1' INT TERM HUP
 
 status=0
 sh "$here/check-patch-headers.sh" "$patches" || status=1
+pending="$patches/pending"
+[ -f "$pending/series" ] || pending=""
+[ -z "$pending" ] || sh "$here/check-patch-headers.sh" "$pending" || status=1
 
 package=$(sh "$here/find-osg-source-package.sh" "$tmp/fetch") || exit $?
 debian_version=${OSGRT_OSG_DEBIAN_VERSION:-3.6.5+dfsg1-8}
@@ -106,7 +111,8 @@ for tool in quilt patch; do
   if [ "$mode" = debian ]; then
     "with_$tool" "$tree" "$debian_patches" lenient || { status=1; continue; }
   fi
-  "with_$tool" "$tree" "$patches" strict || status=1
+  "with_$tool" "$tree" "$patches" strict || { status=1; continue; }
+  [ -z "$pending" ] || "with_$tool" "$tree" "$pending" strict || status=1
 done
 
 if [ $status -eq 0 ]; then
@@ -119,5 +125,5 @@ if [ $status -eq 0 ]; then
   fi
 fi
 
-[ $status -eq 0 ] && echo "osg-patches/series applies exactly ($mode)"
+[ $status -eq 0 ] && echo "osg-patches/series${pending:+ and pending/series} apply exactly ($mode)"
 exit $status
