@@ -65,6 +65,9 @@ launcher=""
 if command -v ccache >/dev/null 2>&1; then
   launcher="-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache"
   export CCACHE_DIR="${CCACHE_DIR:-$cache/ccache-fuzz}" CCACHE_MAXSIZE="${CCACHE_MAXSIZE:-2G}"
+  # Each series gets its own build folder: without this, -g puts that folder into every
+  # object's hash and a changed series would miss the cache for every file.
+  export CCACHE_NOHASHDIR=true
 fi
 generator=""
 command -v ninja >/dev/null 2>&1 && generator="-G Ninja"
