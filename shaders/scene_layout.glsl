@@ -102,16 +102,28 @@
 //   flags: bit 0 GL_LIGHTING on, bit 1 two-sided lighting, bit 2 normals generated flat,
 //          bit 3 a TexGen is active (the packed texcoords are the array's, not the generated)
 //
-// Texture, 3 slots (48 bytes), one per distinct (image, wrap, filter, border) [OSGRT_TEXTURE_SLOTS]
-//   +0  int texelOffset (first texel in osgrt_textureTexels), int width, int height,
-//       int magFilter (GL_NEAREST or GL_LINEAR: the texture's magnification filter; no mipmaps are
-//       packed, so minified lookups alias)
+// Texture, 4 slots (64 bytes), one per distinct (image, wrap, filters, border)
+//                                                                   [OSGRT_TEXTURE_SLOTS]
+//   +0  int texelOffset (first texel of level 0 in osgrt_textureTexels), int width, int height,
+//       int magFilter (GL_NEAREST or GL_LINEAR: the texture's magnification filter)
 //   +1  int wrapS, int wrapT (GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP_TO_EDGE,
 //       GL_CLAMP_TO_BORDER, GL_CLAMP), 0, 0
 //   +2  borderColor.rgba (read only for the two border modes)
-//   Texel (s, t) of texture k is osgrt_textureTexels[texelOffset + t * width + s]; row t = 0 is
-//   the first row of the osg::Image, which is what GL samples at t = 0. Texels sharing one
-//   osg::Image are stored once even when two directory entries (different wrap/filter) use them.
+//   +3  int minFilter (as the texture states it: GL_NEAREST, GL_LINEAR or a GL_*_MIPMAP_*),
+//       int levelCount (the levels it samples: GL's full chain to 1 x 1 for a mipmapping
+//       minFilter, else 1), int firstLevel (slot in osgrt_sceneRecords of its level 0's level
+//       record; levels l = 0 .. levelCount - 1 follow it), 0
+//   Texel (s, t) of level l is osgrt_textureTexels[level.texelOffset + t * level.width + s];
+//   row t = 0 is the first row of the osg::Image, which is what GL samples at t = 0. Texels
+//   sharing one osg::Image are stored once even when two directory entries (different
+//   wrap/filter) use them. lod=off samples level 0 with magFilter only (so minified lookups
+//   alias); lod=cones (OSGRT_LOD_CONES) selects levels from the ray cone's level of detail.
+//
+// Texture level, 1 slot (16 bytes), after the texture records: per distinct image, its level 0
+// and, when some texture sampling it mipmaps, each smaller level   [OSGRT_TEXTURE_LEVEL_SLOTS]
+//   +0  int texelOffset, int width = max(1, width0 >> l), int height = max(1, height0 >> l), 0
+//   Level l + 1 is box-filtered from level l at pack time (plugin/pack/MipLevels.h: the mean of
+//   the 2 x 2 texels it covers, every source texel counted once for odd sizes), RGBA8 rounded.
 //
 // --- osgrt_trianglePositions ----------------------------------------------------------------
 //   Three layouts, chosen when the scene is packed (the intersection method and disable=
@@ -181,7 +193,7 @@
 // --- osgrt_textureTexels (RGBA8, read as normalised floats) -----------------------------------
 //   Every image converted to RGBA the way GL expands unsized formats: LUMINANCE L -> (L,L,L,1),
 //   LUMINANCE_ALPHA -> (L,L,L,A), ALPHA -> (0,0,0,A), RED -> (R,0,0,1), RG -> (R,G,0,1),
-//   RGB/BGR -> (R,G,B,1). 4 bytes per texel.
+//   RGB/BGR -> (R,G,B,1). 4 bytes per texel. An image's mipmap levels follow its level 0.
 //
 // --- osgrt_bvhNodes: the bottom level ------------------------------------------------------
 // BVH node, 2 slots (32 bytes)                                          [OSGRT_BVH_NODE_SLOTS]
@@ -223,7 +235,8 @@
 // however many drawables share it; the Baldwin-Weber layout adds 16 to each, the shared-vertex
 // layout takes 16 + 16 per vertex instead of 96: 24 for a mesh of half a vertex per triangle,
 // 64 for a triangle soup); plus 64 per
-// drawable, 96 per distinct material, 112 per light, 48 + 4 * width * height per texture; BVH: 32
+// drawable, 96 per distinct material, 112 per light, 64 + 16 + 4 * width * height per texture
+// (mipmapped: 16 more per level and about a third more texels); BVH: 32
 // bytes per node (at most 2 n - 1 nodes for n triangles, about n / 2 with leaves of 4), 128 per
 // drawable plus 32 per top-level node.
 // ============================================================================================
@@ -318,6 +331,8 @@ struct SceneInstance
     int geometry;
 };
 
+/// A texture directory record; texelOffset, width and height are those of one level (level 0
+/// as fetchTexture returns it, another after osgrt_textureLevel).
 struct SceneTexture
 {
     int texelOffset;
@@ -326,6 +341,9 @@ struct SceneTexture
     int magFilter;
     int wrapS;
     int wrapT;
+    int minFilter;
+    int levelCount;
+    int firstLevel;
 };
 
 vec4 osgrt_record(int slot)
@@ -621,6 +639,22 @@ SceneTexture fetchTexture(int index)
     texture.magFilter = extent.w;
     texture.wrapS = wrap.x;
     texture.wrapT = wrap.y;
+    ivec4 levels = floatBitsToInt(osgrt_record(base + OSGRT_TEXTURE_LEVELS));
+    texture.minFilter = levels.x;
+    texture.levelCount = levels.y;
+    texture.firstLevel = levels.z;
+    return texture;
+}
+
+/// `texture` with level `level` (0 .. levelCount - 1) in place of level 0.
+SceneTexture osgrt_textureLevel(SceneTexture texture, int level)
+{
+    ivec4 extent = floatBitsToInt(
+        osgrt_record(texture.firstLevel + level * OSGRT_TEXTURE_LEVEL_SLOTS +
+                     OSGRT_TEXTURE_LEVEL_EXTENT));
+    texture.texelOffset = extent.x;
+    texture.width = extent.y;
+    texture.height = extent.z;
     return texture;
 }
 
@@ -666,16 +700,11 @@ bool osgrt_usesBorder(int wrap)
     return wrap == OSGRT_GL_CLAMP || wrap == OSGRT_GL_CLAMP_TO_BORDER;
 }
 
-/// Samples scene texture `index` at `uv` the way GL samples its level 0 with the texture's wrap
-/// modes and magnification filter (nearest or bilinear), from texelFetch on the packed texels.
-/// index must be a valid texture index (a drawable's textureIndex >= 0).
-vec4 sampleSceneTexture(int index, vec2 uv)
+/// One level of `texture` (its texelOffset, width and height) at `uv` the way GL samples a level
+/// with the texture's wrap modes and `levelFilter` (GL_NEAREST or bilinear GL_LINEAR), from texelFetch
+/// on the packed texels.
+vec4 osgrt_sampleTextureLevel(SceneTexture texture, int levelFilter, vec2 uv, vec4 border)
 {
-    SceneTexture texture = fetchTexture(index);
-    vec4 border = vec4(0.0);
-    if (osgrt_usesBorder(texture.wrapS) || osgrt_usesBorder(texture.wrapT))
-        border = fetchTextureBorderColor(index);
-
     // GL_CLAMP clamps the coordinate itself; bilinear weights then reach the border colour
     // within half a texel of the edge, as GL 2.1 specifies.
     if (texture.wrapS == OSGRT_GL_CLAMP) uv.x = clamp(uv.x, 0.0, 1.0);
@@ -683,7 +712,7 @@ vec4 sampleSceneTexture(int index, vec2 uv)
     vec2 size = vec2(texture.width, texture.height);
     vec2 texelCoord = uv * size;
 
-    if (texture.magFilter == OSGRT_GL_NEAREST)
+    if (levelFilter == OSGRT_GL_NEAREST)
     {
         ivec2 i = ivec2(floor(texelCoord));
         // With GL_CLAMP, u = 1 gives i = size; GL takes the last texel there, not the border.
@@ -707,4 +736,59 @@ vec4 sampleSceneTexture(int index, vec2 uv)
     vec4 top =
         mix(osgrt_texel(texture, s0, t1, border), osgrt_texel(texture, s1, t1, border), weight.x);
     return mix(bottom, top, weight.y);
+}
+
+vec4 osgrt_textureBorder(int index, SceneTexture texture)
+{
+    if (osgrt_usesBorder(texture.wrapS) || osgrt_usesBorder(texture.wrapT))
+        return fetchTextureBorderColor(index);
+    return vec4(0.0);
+}
+
+/// Samples scene texture `index` at `uv` the way GL samples its level 0 with the texture's wrap
+/// modes and magnification filter (nearest or bilinear): lod=off, every lookup.
+/// index must be a valid texture index (a drawable's textureIndex >= 0).
+vec4 sampleSceneTexture(int index, vec2 uv)
+{
+    SceneTexture texture = fetchTexture(index);
+    return osgrt_sampleTextureLevel(texture, texture.magFilter, uv,
+                                    osgrt_textureBorder(index, texture));
+}
+
+/// Samples scene texture `index` at `uv` with level of detail `lod` (lambda of GL 4.6 8.14.1,
+/// log2 of the texels one footprint spans on level 0) as GL's filters do (8.14.2-8.14.3):
+/// lod <= 0 magnifies (magFilter on level 0); otherwise the minification filter: GL_NEAREST and
+/// GL_LINEAR read level 0; *_MIPMAP_NEAREST the level nearest to lod, *_MIPMAP_LINEAR the two
+/// levels around it blended by its fraction (GL_LINEAR_MIPMAP_LINEAR: trilinear), lod clamped
+/// to the last level; NEAREST_* or LINEAR_* inside each level. The magnification switch-over
+/// constant c is 0 (GL's 0.5 case, a LINEAR magFilter with a NEAREST_MIPMAP_* minFilter, is not
+/// modelled).
+vec4 sampleSceneTextureLod(int index, vec2 uv, float lod)
+{
+    SceneTexture texture = fetchTexture(index);
+    vec4 border = osgrt_textureBorder(index, texture);
+    if (!(lod > 0.0)) return osgrt_sampleTextureLevel(texture, texture.magFilter, uv, border);
+    bool mipmapNearest = texture.minFilter == OSGRT_GL_NEAREST_MIPMAP_NEAREST ||
+                         texture.minFilter == OSGRT_GL_LINEAR_MIPMAP_NEAREST;
+    bool mipmapLinear = texture.minFilter == OSGRT_GL_NEAREST_MIPMAP_LINEAR ||
+                        texture.minFilter == OSGRT_GL_LINEAR_MIPMAP_LINEAR;
+    if (!(mipmapNearest || mipmapLinear))
+        return osgrt_sampleTextureLevel(texture, texture.minFilter, uv, border);
+    int levelFilter = (texture.minFilter == OSGRT_GL_NEAREST_MIPMAP_NEAREST ||
+                  texture.minFilter == OSGRT_GL_NEAREST_MIPMAP_LINEAR)
+                     ? OSGRT_GL_NEAREST
+                     : OSGRT_GL_LINEAR;
+    int last = texture.levelCount - 1;
+    if (mipmapNearest)
+    {
+        int level = lod <= 0.5 ? 0 : min(int(ceil(lod + 0.5)) - 1, last);
+        return osgrt_sampleTextureLevel(osgrt_textureLevel(texture, level), levelFilter, uv, border);
+    }
+    float clamped = min(lod, float(last));
+    int level0 = int(floor(clamped));
+    int level1 = min(level0 + 1, last);
+    vec4 upper = osgrt_sampleTextureLevel(osgrt_textureLevel(texture, level0), levelFilter, uv, border);
+    if (level1 == level0) return upper;
+    vec4 lower = osgrt_sampleTextureLevel(osgrt_textureLevel(texture, level1), levelFilter, uv, border);
+    return mix(upper, lower, clamped - float(level0));
 }

@@ -16,6 +16,7 @@ add_library(osgrt_pack STATIC
   BaldwinWeberTransform.cpp
   ImageToRGBA8.cpp
   LayoutWriters.cpp
+  MipLevels.cpp
   MaterialTable.cpp
   OctahedralNormal.cpp
   PackStats.cpp

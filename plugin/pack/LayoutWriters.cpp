@@ -3,6 +3,7 @@
 #include "pack/BaldwinWeberTransform.h"
 #include "pack/FloatSlots.h"
 #include "pack/ImageToRGBA8.h"
+#include "pack/MipLevels.h"
 #include "pack/SceneLayout.h"
 
 #include <algorithm>
@@ -126,7 +127,7 @@ void writeDrawables(const CollectedScene& scene, const ScenePlan& plan, float* r
     }
 }
 
-void writeTextureDirectory(const TextureTable& table, float* records)
+void writeTextureDirectory(const TextureTable& table, std::size_t levelRecordsStart, float* records)
 {
     for (std::size_t i = 0; i < table.textures().size(); ++i)
     {
@@ -138,7 +139,20 @@ void writeTextureDirectory(const TextureTable& table, float* records)
         out.setInts(layout::texture::wrap, std::int32_t(texture.wrapS), std::int32_t(texture.wrapT),
                     0, 0);
         out.set(layout::texture::borderColor, texture.borderColor);
+        out.setInts(layout::texture::levels, std::int32_t(texture.minFilter), texture.levelCount,
+                    std::int32_t(levelRecordsStart + image.firstLevelRecord), 0);
     }
+    // The level records follow the texture records (ScenePlan places them there).
+    float* levelRecords = records + 4 * layout::textureSlots * table.textures().size();
+    for (const PackedTextureImage& image : table.images())
+        for (std::size_t level = 0; level < image.levels.size(); ++level)
+        {
+            const PackedTextureLevel& extent = image.levels[level];
+            FloatSlotWriter out(levelRecords +
+                                4 * layout::textureLevelSlots * (image.firstLevelRecord + level));
+            out.setInts(layout::textureLevel::extent, std::int32_t(extent.texelOffset),
+                        extent.width, extent.height, 0);
+        }
 }
 
 void writeVertices(const CollectedScene& scene, const ScenePlan& plan, const BottomLevel& bottom,
@@ -284,8 +298,17 @@ void writeInstances(const InstanceTable& table, int topLevelNodesStart, PackedBu
 
 void writeTexels(const TextureTable& table, PackedBuffer& texels)
 {
+    unsigned char* data = texels.image->data();
     for (const PackedTextureImage& image : table.images())
-        convertImageToRGBA8(*image.image, texels.image->data() + 4 * image.texelOffset);
+    {
+        convertImageToRGBA8(*image.image, data + 4 * image.texelOffset);
+        for (std::size_t level = 1; level < image.levels.size(); ++level)
+        {
+            const PackedTextureLevel& above = image.levels[level - 1];
+            boxFilterMipLevel(data + 4 * above.texelOffset, above.width, above.height,
+                              data + 4 * image.levels[level].texelOffset);
+        }
+    }
 }
 
 } // namespace osgrt

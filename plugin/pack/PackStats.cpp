@@ -1,5 +1,7 @@
 #include "pack/PackStats.h"
 
+#include "pack/SceneLayout.h"
+
 #include <iomanip>
 #include <sstream>
 #include <string>
@@ -64,6 +66,10 @@ std::string PackStats::report() const
     {
         const PackedBufferSize& buffer = buffers[index(id)];
         line(out, 1, packedBufferKind(id).name, buffer.bytes, buffer.contents);
+        if (id == PackedBufferId::textureTexels)
+            line(out, 2, "mipmap levels", mipTexels * std::size_t(layout::texelSlotBytes),
+                 std::to_string(mipmappedImages) + " images with levels, " +
+                     std::to_string(mipTexels) + " texels");
         if (id != PackedBufferId::sceneRecords) continue;
         line(out, 2, "lights", lightBytes, std::to_string(lights) + " records");
         line(out, 2, "materials", materialBytes,

@@ -31,6 +31,10 @@ struct PackStats
     unsigned int textureImages = 0;
     unsigned int texturesRejected = 0;
     std::size_t texels = 0;
+    /// Of texels, those in mipmap levels 1 and below, and the images that have levels (their
+    /// bytes: mipTexels * 4; TextureTable.h says which textures get levels).
+    std::size_t mipTexels = 0;
+    unsigned int mipmappedImages = 0;
     /// What the positions buffer holds; it sets its bytes per triangle (48, 64, or 16 plus the
     /// shared vertices' 16 each).
     TriangleLayout triangleLayout = TriangleLayout::Vertices;
@@ -44,6 +48,7 @@ struct PackStats
     std::size_t lightBytes = 0;
     std::size_t materialBytes = 0;
     std::size_t drawableBytes = 0;
+    /// The texture records and their mipmap level records.
     std::size_t textureDirectoryBytes = 0;
 
     /// Distinct geometries stored, and drawables that share one an earlier drawable stored

@@ -20,7 +20,9 @@ constexpr int texelSlotBytes = 4;
 constexpr int lightSlots = 7;
 constexpr int materialSlots = 6;
 constexpr int drawableSlots = 4;
-constexpr int textureSlots = 3;
+constexpr int textureSlots = 4;
+/// One record per packed mipmap level of each image (level 0 included), after the textures.
+constexpr int textureLevelSlots = 1;
 /// Vertex positions, normals and colours: one slot per vertex, three per triangle.
 constexpr int slotsPerTriangle = 3;
 constexpr int texCoordsPerSlot = 2;
@@ -109,7 +111,14 @@ namespace texture
 constexpr int extent = 0;
 constexpr int wrap = 1;
 constexpr int borderColor = 2;
+constexpr int levels = 3;
 } // namespace texture
+
+/// Field slots within a texture level record.
+namespace textureLevel
+{
+constexpr int extent = 0;
+} // namespace textureLevel
 
 /// Uniform names. The samplers are declared by the generated scene_layout_values.glsl (from
 /// the buffer table, PackedBufferTable.h), the others by shaders/scene_layout.glsl.

@@ -78,6 +78,10 @@ void fillStats(const CollectedScene& scene, const ScenePlan& plan, const BottomL
     stats.textureImages = unsigned(plan.textures.images().size());
     stats.texturesRejected = plan.texturesRejected;
     stats.texels = plan.textures.texelCount();
+    stats.mipTexels = plan.textures.mipTexelCount();
+    stats.mipmappedImages = 0;
+    for (const PackedTextureImage& image : plan.textures.images())
+        stats.mipmappedImages += image.mipmapped ? 1u : 0u;
     stats.triangleLayout = plan.triangleLayout;
     stats.sharedVertices = unsigned(sharedVertexCount);
 
@@ -142,7 +146,8 @@ bool packScene(const CollectedScene& scene, GLint maxTextureBufferTexels, Packed
     writeLights(scene, plan.origin, records);
     writeMaterials(plan.materials, records + 4 * plan.materialRecordsStart);
     writeDrawables(scene, plan, records + 4 * plan.drawableRecordsStart);
-    writeTextureDirectory(plan.textures, records + 4 * plan.textureRecordsStart);
+    writeTextureDirectory(plan.textures, plan.textureLevelRecordsStart,
+                          records + 4 * plan.textureRecordsStart);
     writeVertices(scene, plan, bottom, sharedVertices, result);
     writeTexels(plan.textures, result.buffer(PackedBufferId::textureTexels));
     writeBottomLevel(plan, bottom, result.buffer(PackedBufferId::bvhNodes));

@@ -98,8 +98,10 @@ ScenePlan planScene(const CollectedScene& scene, TriangleLayout triangleLayout)
         plan.materialRecordsStart + plan.materials.materials().size() * layout::materialSlots;
     plan.textureRecordsStart =
         plan.drawableRecordsStart + scene.drawables.size() * layout::drawableSlots;
-    plan.recordSlots =
+    plan.textureLevelRecordsStart =
         plan.textureRecordsStart + plan.textures.textures().size() * layout::textureSlots;
+    plan.recordSlots = plan.textureLevelRecordsStart +
+                       plan.textures.levelRecordCount() * layout::textureLevelSlots;
     return plan;
 }
 
@@ -154,7 +156,8 @@ PackedBufferSizes sizePackedBuffers(const CollectedScene& scene, const ScenePlan
     set(PackedBufferId::vertexColors, plan.colors,
         "colours of " + std::to_string(plan.coloredTriangles) + " coloured triangles");
     set(PackedBufferId::textureTexels, plan.textures.texelCount(),
-        "texels of " + std::to_string(plan.textures.images().size()) + " images");
+        "texels of " + std::to_string(plan.textures.images().size()) + " images, " +
+            std::to_string(plan.textures.mipTexelCount()) + " of them in mipmap levels");
     set(PackedBufferId::bvhNodes, bottomLevelNodes * layout::bvhNodeSlots,
         std::to_string(bottomLevelNodes) + " bottom-level BVH nodes of " +
             std::to_string(plan.geometries.size()) + " geometries");

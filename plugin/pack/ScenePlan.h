@@ -47,6 +47,8 @@ struct ScenePlan
     std::size_t materialRecordsStart = 0;
     std::size_t drawableRecordsStart = 0;
     std::size_t textureRecordsStart = 0;
+    /// The mipmap level records (TextureTable::levelRecordCount), after the textures'.
+    std::size_t textureLevelRecordsStart = 0;
     std::size_t recordSlots = 0;
 
     /// One sentence per texture that cannot be packed (PackedScene::warnings).

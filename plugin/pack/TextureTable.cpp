@@ -1,6 +1,7 @@
 #include "pack/TextureTable.h"
 
 #include "pack/ImageToRGBA8.h"
+#include "pack/MipLevels.h"
 
 #include <cstring>
 #include <sstream>
@@ -69,6 +70,7 @@ int TextureTable::addAccepted(const osg::Texture& texture, const osg::Image& ima
     entry.height = image.t();
     // The magnification filter is only ever GL_NEAREST or GL_LINEAR.
     entry.filter = texture.getFilter(osg::Texture::MAG_FILTER);
+    entry.minFilter = texture.getFilter(osg::Texture::MIN_FILTER);
     entry.wrapS = texture.getWrap(osg::Texture::WRAP_S);
     entry.wrapT = texture.getTextureTarget() == GL_TEXTURE_1D
                       ? GLenum(GL_CLAMP_TO_EDGE)
@@ -79,6 +81,7 @@ int TextureTable::addAccepted(const osg::Texture& texture, const osg::Image& ima
 
     const SamplingKey key{reinterpret_cast<std::uintptr_t>(&image),
                           entry.filter,
+                          entry.minFilter,
                           entry.wrapS,
                           entry.wrapT,
                           bitsOf(entry.borderColor.r()),
@@ -93,6 +96,16 @@ int TextureTable::addAccepted(const osg::Texture& texture, const osg::Image& ima
     }
 
     entry.imageIndex = imageIndex(image);
+    if (usesMipmaps(entry.minFilter))
+    {
+        PackedTextureImage& packed = _images[std::size_t(entry.imageIndex)];
+        if (!packed.mipmapped)
+        {
+            packed.mipmapped = true;
+            layOutImages();
+        }
+        entry.levelCount = int(packed.levels.size());
+    }
     _textures.push_back(entry);
     _bySampling[key] = int(_textures.size()) - 1;
     return int(_textures.size()) - 1;
@@ -104,11 +117,34 @@ int TextureTable::imageIndex(const osg::Image& image)
     if (found != _byImage.end()) return found->second;
     PackedTextureImage packed;
     packed.image = &image;
-    packed.texelOffset = _texelCount;
-    _texelCount += std::size_t(image.s()) * std::size_t(image.t());
     _images.push_back(packed);
     _byImage[&image] = int(_images.size()) - 1;
+    layOutImages();
     return int(_images.size()) - 1;
+}
+
+void TextureTable::layOutImages()
+{
+    _texelCount = 0;
+    _mipTexelCount = 0;
+    _levelRecordCount = 0;
+    for (PackedTextureImage& packed : _images)
+    {
+        const int width = packed.image->s(), height = packed.image->t();
+        const int levels = packed.mipmapped ? mipLevelCount(width, height) : 1;
+        packed.texelOffset = _texelCount;
+        packed.firstLevelRecord = _levelRecordCount;
+        packed.levels.clear();
+        for (int level = 0; level < levels; ++level)
+        {
+            const MipLevelExtent extent = mipLevelExtent(width, height, level);
+            packed.levels.push_back(PackedTextureLevel{_texelCount, extent.width, extent.height});
+            const std::size_t texels = std::size_t(extent.width) * std::size_t(extent.height);
+            _texelCount += texels;
+            if (level > 0) _mipTexelCount += texels;
+        }
+        _levelRecordCount += packed.levels.size();
+    }
 }
 
 } // namespace osgrt

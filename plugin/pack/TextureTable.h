@@ -16,12 +16,28 @@
 namespace osgrt
 {
 
-/// One distinct image whose texels go into osgrt_textureTexels.
+/// Where one mipmap level's texels are in osgrt_textureTexels.
+struct PackedTextureLevel
+{
+    std::size_t texelOffset = 0;
+    int width = 0;
+    int height = 0;
+};
+
+/// One distinct image whose texels go into osgrt_textureTexels: level 0 and, when some texture
+/// sampling it has a mipmapping minification filter, the rest of GL's chain down to 1 x 1,
+/// box-filtered at pack time (MipLevels.h), each level right after the one above it.
 struct PackedTextureImage
 {
     osg::ref_ptr<const osg::Image> image;
-    /// First texel in the texel buffer.
+    /// First texel of level 0 in the texel buffer.
     std::size_t texelOffset = 0;
+    /// True when a texture using the image reads mipmaps.
+    bool mipmapped = false;
+    /// Level 0 first; one entry when not mipmapped.
+    std::vector<PackedTextureLevel> levels;
+    /// Index of levels[0] among the level records of all images (levelRecordCount()).
+    std::size_t firstLevelRecord = 0;
 };
 
 /// One texture directory record (shaders/scene_layout.glsl): which image, how it is sampled.
@@ -30,7 +46,13 @@ struct PackedTexture
     int imageIndex = 0;
     int width = 0;
     int height = 0;
+    /// The magnification filter (GL_NEAREST or GL_LINEAR).
     GLenum filter = GL_LINEAR;
+    /// The minification filter as the texture states it.
+    GLenum minFilter = GL_LINEAR_MIPMAP_LINEAR;
+    /// Levels it samples: its image's levels when minFilter uses mipmaps, else 1 (GL reads level
+    /// 0 only under GL_NEAREST and GL_LINEAR, whatever levels exist).
+    int levelCount = 1;
     GLenum wrapS = GL_REPEAT;
     GLenum wrapT = GL_REPEAT;
     osg::Vec4 borderColor;
@@ -45,7 +67,12 @@ struct PackedTexture
 /// (rectangle, 3-D, arrays, cube maps), textures without an image (render targets, subload
 /// callbacks), and images canConvertImageToRGBA8 refuses.
 ///
-/// Only level 0 is packed; the magnification filter decides nearest or bilinear sampling.
+/// Mipmaps: a texture whose minification filter is GL_*_MIPMAP_* gets its image's full level
+/// chain packed (box-filtered from level 0, as glGenerateMipmap would build it; OSG's default
+/// minification filter, GL_LINEAR_MIPMAP_LINEAR, is one of them). GL_NEAREST and GL_LINEAR
+/// textures get level 0 only, which is all GL reads for them. An image's own stored mipmaps
+/// (osg::Image::isMipmap) are not used: the levels are regenerated from level 0. Base/max level
+/// and LOD clamps are not modelled (OSG leaves them at GL's defaults).
 class TextureTable
 {
 public:
@@ -55,14 +82,21 @@ public:
 
     const std::vector<PackedTexture>& textures() const { return _textures; }
     const std::vector<PackedTextureImage>& images() const { return _images; }
-    /// Texels of all distinct images.
+    /// Texels of all distinct images, every packed level included.
     std::size_t texelCount() const { return _texelCount; }
+    /// The texels of levels 1 and below (part of texelCount()): what mipmapping adds.
+    std::size_t mipTexelCount() const { return _mipTexelCount; }
+    /// Level records of all images (one per packed level).
+    std::size_t levelRecordCount() const { return _levelRecordCount; }
     /// add() calls answered with an entry an earlier call created.
     unsigned int sharedCount() const { return _shared; }
 
 private:
     int addAccepted(const osg::Texture& texture, const osg::Image& image);
     int imageIndex(const osg::Image& image);
+    /// Places every image's levels in the texel buffer and the level records, after an image was
+    /// added or became mipmapped.
+    void layOutImages();
 
     struct Known
     {
@@ -70,12 +104,14 @@ private:
         std::string reason;
     };
     std::map<const osg::Texture*, Known> _byTexture;
-    using SamplingKey = std::array<std::uintptr_t, 8>;
+    using SamplingKey = std::array<std::uintptr_t, 9>;
     std::map<SamplingKey, int> _bySampling;
     std::map<const osg::Image*, int> _byImage;
     std::vector<PackedTexture> _textures;
     std::vector<PackedTextureImage> _images;
     std::size_t _texelCount = 0;
+    std::size_t _mipTexelCount = 0;
+    std::size_t _levelRecordCount = 0;
     unsigned int _shared = 0;
 };
 

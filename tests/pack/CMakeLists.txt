@@ -15,6 +15,7 @@ set(pack_tests
   untextured_drawables_upload_no_texcoords
   identical_materials_stored_once
   shared_texture_stored_once
+  mip_levels_box_filtered
   many_textures_all_addressable
   texture_buffer_limit_fails_with_sizes
   far_from_origin_keeps_float_precision

@@ -189,13 +189,15 @@ Texel expectedTexel(GLenum pixelFormat, int seed, int s, int t)
 osg::ref_ptr<osg::Texture> makeTestTexture(GLenum pixelFormat, int width, int height, int seed,
                                            osg::Texture::WrapMode wrapS,
                                            osg::Texture::WrapMode wrapT,
-                                           osg::Texture::FilterMode magFilter)
+                                           osg::Texture::FilterMode magFilter,
+                                           osg::Texture::FilterMode minFilter)
 {
     osg::ref_ptr<osg::Texture2D> texture =
         new osg::Texture2D(makeTestImage(pixelFormat, GL_UNSIGNED_BYTE, width, height, seed));
     texture->setWrap(osg::Texture::WRAP_S, wrapS);
     texture->setWrap(osg::Texture::WRAP_T, wrapT);
     texture->setFilter(osg::Texture::MAG_FILTER, magFilter);
+    texture->setFilter(osg::Texture::MIN_FILTER, minFilter);
     texture->setName("texture-" + std::to_string(seed));
     return texture;
 }

@@ -29,11 +29,13 @@ osg::ref_ptr<osg::Image> makeTestImage(GLenum pixelFormat, GLenum dataType, int 
 /// seed) is, worked out from the encoding rather than by reading the image.
 Texel expectedTexel(GLenum pixelFormat, int seed, int s, int t);
 
-/// A Texture2D over makeTestImage(pixelFormat, GL_UNSIGNED_BYTE, width, height, seed).
-osg::ref_ptr<osg::Texture> makeTestTexture(GLenum pixelFormat, int width, int height, int seed,
-                                           osg::Texture::WrapMode wrapS,
-                                           osg::Texture::WrapMode wrapT,
-                                           osg::Texture::FilterMode magFilter);
+/// A Texture2D over makeTestImage(pixelFormat, GL_UNSIGNED_BYTE, width, height, seed). The
+/// minification filter defaults to GL_LINEAR, which packs level 0 only (OSG's own default,
+/// GL_LINEAR_MIPMAP_LINEAR, adds the mipmap levels; the mipmap tests ask for it).
+osg::ref_ptr<osg::Texture>
+makeTestTexture(GLenum pixelFormat, int width, int height, int seed, osg::Texture::WrapMode wrapS,
+                osg::Texture::WrapMode wrapT, osg::Texture::FilterMode magFilter,
+                osg::Texture::FilterMode minFilter = osg::Texture::LINEAR);
 
 /// Several drawables and two lights, everything at `offset` from where it would otherwise be:
 ///  0 "floor"    2 triangles, untextured, material A

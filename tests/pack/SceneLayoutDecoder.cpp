@@ -101,10 +101,10 @@ DecodedDrawable SceneLayoutDecoder::drawable(int index) const
     return drawable;
 }
 
-// Texture: 3 slots from osgrt_textureRecordsStart.
+// Texture: 4 slots from osgrt_textureRecordsStart.
 DecodedTexture SceneLayoutDecoder::texture(int index) const
 {
-    const int base = _packed.textureRecordsStart + 3 * index;
+    const int base = _packed.textureRecordsStart + 4 * index;
     DecodedTexture texture;
     const float* extent = recordSlot(base + 0);
     texture.texelOffset = bits(extent[0]);
@@ -115,7 +115,22 @@ DecodedTexture SceneLayoutDecoder::texture(int index) const
     texture.wrapS = bits(wrap[0]);
     texture.wrapT = bits(wrap[1]);
     texture.borderColor = recordVec4(base + 2);
+    const float* levels = recordSlot(base + 3);
+    texture.minFilter = bits(levels[0]);
+    texture.levelCount = bits(levels[1]);
+    texture.firstLevel = bits(levels[2]);
     return texture;
+}
+
+// Texture level: 1 slot from the texture's firstLevel (an absolute record slot).
+DecodedTexture SceneLayoutDecoder::textureLevel(const DecodedTexture& texture, int level) const
+{
+    DecodedTexture result = texture;
+    const float* extent = recordSlot(texture.firstLevel + level);
+    result.texelOffset = bits(extent[0]);
+    result.width = bits(extent[1]);
+    result.height = bits(extent[2]);
+    return result;
 }
 
 // Positions and normals: slot 3 t + v; in the shared-vertex layout (triangleLayout 2) slot t

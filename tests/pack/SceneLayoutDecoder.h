@@ -48,6 +48,7 @@ struct DecodedTexture
 {
     std::int32_t texelOffset, width, height, filter, wrapS, wrapT;
     osg::Vec4 borderColor;
+    std::int32_t minFilter, levelCount, firstLevel;
 };
 
 /// One triangle of osgrt_trianglePositions in the Baldwin-Weber layout.
@@ -87,6 +88,8 @@ public:
     DecodedMaterial material(int index) const;
     DecodedDrawable drawable(int index) const;
     DecodedTexture texture(int index) const;
+    /// `texture` with the texel offset and size of its level `level` (its level records).
+    DecodedTexture textureLevel(const DecodedTexture& texture, int level) const;
 
     /// Rebased position of vertex v of triangle t, in the vertex or the shared-vertex layout
     /// (as packed.triangleLayout says).

@@ -42,7 +42,11 @@ int main()
         CHECK_EQ(s.lightBytes, 2u * 112);
         CHECK_EQ(s.materialBytes, 4u * 96);
         CHECK_EQ(s.drawableBytes, 6u * 64);
-        CHECK_EQ(s.textureDirectoryBytes, 2u * 48);
+        // Two texture records of 64 bytes and one level record of 16 for each image (GL_LINEAR
+        // minification: level 0 only).
+        CHECK_EQ(s.textureDirectoryBytes, 2u * 64 + 2u * 16);
+        CHECK_EQ(s.mipTexels, 0u);
+        CHECK_EQ(s.mipmappedImages, 0u);
         CHECK_EQ(s.bytes(osgrt::PackedBufferId::trianglePositions), 14u * 48);
         CHECK_EQ(s.bytes(osgrt::PackedBufferId::triangleNormals), 14u * 48);
         CHECK_EQ(s.bytes(osgrt::PackedBufferId::vertexTexCoords), 7u * 24);
@@ -60,9 +64,9 @@ int main()
         CHECK_EQ(s.topLevelNodes, 11u);
         CHECK_EQ(s.bytes(osgrt::PackedBufferId::instances), 6u * 128 + 11u * 32);
         CHECK_EQ(s.bvhBytes(), 1312u);
-        CHECK_EQ(s.totalBytes(), 2856u + 1312u);
+        CHECK_EQ(s.totalBytes(), 2920u + 1312u);
         CHECK_NEAR(s.geometryBytesPerTriangle(), 1704.0 / 14.0, 1e-12);
-        CHECK_NEAR(s.totalBytesPerTriangle(), 4168.0 / 14.0, 1e-12);
+        CHECK_NEAR(s.totalBytesPerTriangle(), 4232.0 / 14.0, 1e-12);
         // The stats agree with the buffers' own sizes.
         CHECK_EQ(packed.buffer(osgrt::PackedBufferId::sceneRecords).slotCount * 16,
                  s.lightBytes + s.materialBytes + s.drawableBytes + s.textureDirectoryBytes);
@@ -85,8 +89,10 @@ int main()
                           "; 6 geometries (0 drawables share one)\n") != std::string::npos);
         CHECK(report.find("\n  instances                   1120 bytes  6 instances and 11 "
                           "top-level BVH nodes\n") != std::string::npos);
-        CHECK(report.find("\n    texture directory           96 bytes  2 textures, 1 drawables "
+        CHECK(report.find("\n    texture directory          160 bytes  2 textures, 1 drawables "
                           "reuse one, 0 rejected\n") != std::string::npos);
+        CHECK(report.find("\n    mipmap levels                0 bytes  0 images with levels, 0 "
+                          "texels\n") != std::string::npos);
         // One line per buffer of the table, in its order, with the sizes the allocation used.
         std::size_t at = 0;
         for (osgrt::PackedBufferId id : osgrt::packedBufferIds())
@@ -109,7 +115,7 @@ int main()
                   std::string::npos);
             at = end;
         }
-        CHECK(report.find("total 4168 bytes; per triangle 121.7 bytes of geometry, 297.7 bytes in "
+        CHECK(report.find("total 4232 bytes; per triangle 121.7 bytes of geometry, 302.3 bytes in "
                           "all") != std::string::npos);
     }
 

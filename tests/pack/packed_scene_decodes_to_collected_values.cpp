@@ -197,7 +197,8 @@ void checkLayout(const osgrt::CollectedScene& scene, osgrt::TriangleLayout layou
     CHECK_EQ(packed.materialRecordsStart, 14);
     CHECK_EQ(packed.drawableRecordsStart, 38);
     CHECK_EQ(packed.textureRecordsStart, 62);
-    CHECK_EQ(packed.buffer(osgrt::PackedBufferId::sceneRecords).slotCount, 62u + 2 * 3);
+    // Then 2 textures of 4 slots and one level record for each one's image (GL_LINEAR: level 0).
+    CHECK_EQ(packed.buffer(osgrt::PackedBufferId::sceneRecords).slotCount, 62u + 2 * 4 + 2);
 
     osg::BoundingBoxd box;
     for (const osgrt::CollectedDrawable& drawable : scene.drawables)

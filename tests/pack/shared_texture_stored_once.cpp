@@ -59,6 +59,7 @@ int main()
             new osg::Texture2D(const_cast<osg::Image*>(texture->getImage(0)));
         twin->setWrap(osg::Texture::WRAP_S, osg::Texture::REPEAT);
         twin->setWrap(osg::Texture::WRAP_T, osg::Texture::REPEAT);
+        twin->setFilter(osg::Texture::MIN_FILTER, texture->getFilter(osg::Texture::MIN_FILTER));
         osgrt::PackedScene packed;
         if (pack(threeTexturedDrawables(texture, twin.get(), texture), packed))
         {
@@ -73,6 +74,7 @@ int main()
             new osg::Texture2D(const_cast<osg::Image*>(texture->getImage(0)));
         clamped->setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
         clamped->setWrap(osg::Texture::WRAP_T, osg::Texture::REPEAT);
+        clamped->setFilter(osg::Texture::MIN_FILTER, texture->getFilter(osg::Texture::MIN_FILTER));
         osgrt::PackedScene packed;
         if (pack(threeTexturedDrawables(texture, clamped.get(), texture), packed))
         {

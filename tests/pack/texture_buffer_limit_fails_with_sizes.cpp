@@ -23,9 +23,10 @@ bool contains(const std::string& text, const std::string& part)
 int main()
 {
     const osgrt::CollectedScene scene = osgrt_test::makeMixedScene();
-    // The vertex layout, 14 triangles: 42 slots of positions and of normals; the records are 68
-    // slots, the texels 12 + 4 = 16; the instances 6 records of 8 slots and 11 top-level nodes of
-    // 2: 70, the largest buffer.
+    // The vertex layout, 14 triangles: 42 slots of positions and of normals; the records are 72
+    // slots (two textures of 4 and their two level records), the texels 12 + 4 = 16; the
+    // instances 6 records of 8 slots and 11 top-level nodes of 2: 70; the records are the largest
+    // buffer.
     {
         osgrt::PackedScene packed;
         packed.triangleCount = -7; // must survive a failed packScene
@@ -36,7 +37,7 @@ int main()
                               "42 texels (672 bytes) but GL_MAX_TEXTURE_BUFFER_SIZE is 41 texels"));
         CHECK(contains(error, "osgrt_triangleNormals"));
         CHECK(contains(error, "osgrt_sceneRecords"));
-        CHECK(contains(error, "needs 68 texels"));
+        CHECK(contains(error, "needs 72 texels"));
         CHECK(error.find("osgrt_textureTexels") == std::string::npos);
         CHECK_EQ(packed.triangleCount, -7);
         CHECK(!packed.buffer(osgrt::PackedBufferId::trianglePositions).image.valid());
@@ -44,10 +45,11 @@ int main()
     {
         osgrt::PackedScene packed;
         std::string error;
-        CHECK(!osgrt::packScene(scene, 67, packed, error, osgrt::TriangleLayout::Vertices));
+        CHECK(!osgrt::packScene(scene, 71, packed, error, osgrt::TriangleLayout::Vertices));
         CHECK(contains(error, "osgrt_sceneRecords"));
-        CHECK(contains(error, "needs 68 texels (1088 bytes) but GL_MAX_TEXTURE_BUFFER_SIZE is 67"));
+        CHECK(contains(error, "needs 72 texels (1152 bytes) but GL_MAX_TEXTURE_BUFFER_SIZE is 71"));
         CHECK(error.find("osgrt_trianglePositions") == std::string::npos);
+        CHECK(error.find("osgrt_instances") == std::string::npos);
     }
     {
         osgrt::PackedScene packed;
@@ -55,14 +57,14 @@ int main()
         CHECK(!osgrt::packScene(scene, 69, packed, error, osgrt::TriangleLayout::Vertices));
         CHECK(contains(error, "osgrt_instances (6 instances and 11 top-level BVH nodes) needs 70 "
                               "texels (1120 bytes) but GL_MAX_TEXTURE_BUFFER_SIZE is 69"));
-        CHECK(error.find("osgrt_sceneRecords") == std::string::npos);
+        CHECK(contains(error, "osgrt_sceneRecords"));
     }
     {
         osgrt::PackedScene packed;
         std::string error;
-        CHECK(osgrt::packScene(scene, 70, packed, error, osgrt::TriangleLayout::Vertices));
+        CHECK(osgrt::packScene(scene, 72, packed, error, osgrt::TriangleLayout::Vertices));
         CHECK(error.empty());
-        CHECK_EQ(packed.buffer(osgrt::PackedBufferId::sceneRecords).slotCount, 68u);
+        CHECK_EQ(packed.buffer(osgrt::PackedBufferId::sceneRecords).slotCount, 72u);
         CHECK_EQ(packed.buffer(osgrt::PackedBufferId::instances).slotCount, 70u);
     }
 
@@ -75,8 +77,10 @@ int main()
         osgrt::PackedScene packed;
         std::string error;
         CHECK(!osgrt::packScene(textured, 255, packed, error));
-        CHECK(contains(error, "osgrt_textureTexels (texels of 1 images) needs 256 texels (1024 "
-                              "bytes) but GL_MAX_TEXTURE_BUFFER_SIZE is 255 texels"));
+        CHECK(contains(error,
+                       "osgrt_textureTexels (texels of 1 images, 0 of them in mipmap levels) "
+                       "needs 256 texels (1024 "
+                       "bytes) but GL_MAX_TEXTURE_BUFFER_SIZE is 255 texels"));
         CHECK(osgrt::packScene(textured, 256, packed, error));
     }
 
