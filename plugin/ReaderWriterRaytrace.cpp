@@ -60,6 +60,10 @@ public:
                        "Add a ground plane reflecting with COEF in [0,1] under the model's "
                        "bounding box, checker-textured unless :plain (default off)");
         supportsOption("stats", "Print the packed scene's sizes");
+        supportsOption("lod=<" + osgrt::joinedNames(osgrt::allTextureLods(), "|") + ">",
+                       std::string("Texture level of detail of reflected rays: level 0 only, or "
+                                   "ray cones over the mipmap levels (default ") +
+                           osgrt::textureLodName(defaults.lod) + ")");
         supportsOption("debug=<" + osgrt::joinedNames(osgrt::allDebugOutputs(), "|") + ">",
                        std::string("Pass 2 writes, unblended, per mirror pixel its first "
                                    "reflection ray's hit (drawable, triangle, t), origin or "

@@ -115,6 +115,8 @@ RaytraceGraph buildRaytraceGraph(osg::Node& model, const CollectedScene& collect
     }
     setDebugOutputState(*state, options.debug);
     setDisabledSpeedUps(*state, options.disabled, packed.triangleLayout);
+    // lod= is compiled in like disable=: lod=off carries no cone code at all.
+    if (options.lod != TextureLod::Off) state->setDefine(glslTextureLodDefine(options.lod));
     const bool specialize = !isDisabled(options, TracerSpeedUp::SceneFeatures);
     setSceneFeatureDefines(*state, sceneFeatures(collected, packed), specialize);
     osg::ref_ptr<osg::Uniform> background =

@@ -75,6 +75,11 @@ const char* const floorPatternNames[] = {
 #include "options/OptionValues.def"
 };
 
+const char* const textureLodNames[] = {
+#define OSGRT_TEXTURE_LOD(enumerator, name) name,
+#include "options/OptionValues.def"
+};
+
 template <typename Value, std::size_t count>
 const char* nameIn(const char* const (&names)[count], Value value)
 {
@@ -185,6 +190,26 @@ const char* floorPatternName(FloorPattern pattern)
 {
     const std::size_t at = std::size_t(pattern);
     return at < std::size(floorPatternNames) ? floorPatternNames[at] : "";
+}
+
+const char* textureLodName(TextureLod lod)
+{
+    const std::size_t at = std::size_t(lod);
+    return at < std::size(textureLodNames) ? textureLodNames[at] : "";
+}
+
+const std::vector<TextureLod>& allTextureLods()
+{
+    static const std::vector<TextureLod> lods = {
+#define OSGRT_TEXTURE_LOD(enumerator, name) TextureLod::enumerator,
+#include "options/OptionValues.def"
+    };
+    return lods;
+}
+
+std::string joinedNames(const std::vector<TextureLod>& values, const std::string& separator)
+{
+    return join(values, textureLodName, separator);
 }
 
 const std::vector<RenderMode>& allRenderModes()
@@ -314,11 +339,12 @@ bool applyRaytraceOptions(const std::string& text, RaytraceOptions& options, std
     const std::string outputs = joinedNames(allDebugOutputs(), "|");
     const std::string speedUps = joinedNames(allTracerSpeedUps(), "|");
     const std::string floorForms = "COEF[:" + joinedNames(allFloorPatterns(), "|") + "]|off";
-    const std::string accepted = "accepted: depth=" + std::to_string(minimumDepth) + ".." +
-                                 std::to_string(maximumDepth) + ", mode=" + modes +
-                                 ", method=" + methods + ", accel=" + accels +
-                                 ", reflect=NAME_GLOB:COEF, debug=" + outputs +
-                                 ", disable=" + speedUps + ", floor=" + floorForms + ", stats";
+    const std::string lods = joinedNames(allTextureLods(), "|");
+    const std::string accepted =
+        "accepted: depth=" + std::to_string(minimumDepth) + ".." + std::to_string(maximumDepth) +
+        ", mode=" + modes + ", method=" + methods + ", accel=" + accels +
+        ", reflect=NAME_GLOB:COEF, debug=" + outputs + ", disable=" + speedUps +
+        ", floor=" + floorForms + ", lod=" + lods + ", stats";
     for (const std::string& token : tokens(text))
     {
         if (token == "stats")
@@ -393,6 +419,14 @@ bool applyRaytraceOptions(const std::string& text, RaytraceOptions& options, std
                 std::sort(disabled.begin(), disabled.end());
             }
         }
+        else if (key == "lod")
+        {
+            if (!findNamed(allTextureLods(), textureLodName, value, options.lod))
+            {
+                error = bad + "lod must be one of " + lods;
+                return false;
+            }
+        }
         else if (key == "floor")
         {
             std::string reason;
@@ -425,11 +459,11 @@ bool applyRaytraceOptions(const std::string& text, RaytraceOptions& options, std
 
 std::string describeRaytraceOptions(const RaytraceOptions& options)
 {
-    std::string text = "depth=" + std::to_string(options.depth) +
-                       " mode=" + renderModeName(options.mode) +
-                       " method=" + intersectionMethodName(options.method) +
-                       " accel=" + accelerationStructureName(options.accel) +
-                       " debug=" + debugOutputName(options.debug);
+    std::string text =
+        "depth=" + std::to_string(options.depth) + " mode=" + renderModeName(options.mode) +
+        " method=" + intersectionMethodName(options.method) +
+        " accel=" + accelerationStructureName(options.accel) +
+        " debug=" + debugOutputName(options.debug) + " lod=" + textureLodName(options.lod);
     for (TracerSpeedUp speedUp : options.disabled)
         text += std::string(" disable=") + tracerSpeedUpName(speedUp);
     for (const ReflectRule& rule : options.reflectRules)

@@ -67,6 +67,13 @@ struct FloorOption
     FloorPattern pattern = FloorPattern::Checker;
 };
 
+/// How reflected rays pick the texture level they sample (lod=).
+enum class TextureLod
+{
+#define OSGRT_TEXTURE_LOD(enumerator, name) enumerator,
+#include "options/OptionValues.def"
+};
+
 /// Everything the pseudo-loader accepts, with its defaults.
 struct RaytraceOptions
 {
@@ -84,6 +91,8 @@ struct RaytraceOptions
     /// Speed-ups compiled out (disable=), each once, in allTracerSpeedUps() order.
     std::vector<TracerSpeedUp> disabled;
     FloorOption floor;
+    /// Off until the ray cones are measured against the 64-spp references (issue 16).
+    TextureLod lod = TextureLod::Off;
 };
 
 constexpr int minimumDepth = 0;
@@ -97,6 +106,7 @@ const char* intersectionMethodName(IntersectionMethod method);
 const char* debugOutputName(DebugOutput output);
 const char* accelerationStructureName(AccelerationStructure accel);
 const char* tracerSpeedUpName(TracerSpeedUp speedUp);
+const char* textureLodName(TextureLod lod);
 const char* floorPatternName(FloorPattern pattern);
 /// Every value, in OptionValues.def order: the runtime keys cycle modes and methods in it.
 const std::vector<RenderMode>& allRenderModes();
@@ -105,6 +115,7 @@ const std::vector<AccelerationStructure>& allAccelerationStructures();
 const std::vector<DebugOutput>& allDebugOutputs();
 const std::vector<TracerSpeedUp>& allTracerSpeedUps();
 const std::vector<FloorPattern>& allFloorPatterns();
+const std::vector<TextureLod>& allTextureLods();
 /// The values joined by `separator`, e.g. "bvh|spheres" or "bvh, spheres".
 std::string joinedNames(const std::vector<RenderMode>& values, const std::string& separator);
 std::string joinedNames(const std::vector<IntersectionMethod>& values,
@@ -114,6 +125,7 @@ std::string joinedNames(const std::vector<AccelerationStructure>& values,
 std::string joinedNames(const std::vector<DebugOutput>& values, const std::string& separator);
 std::string joinedNames(const std::vector<TracerSpeedUp>& values, const std::string& separator);
 std::string joinedNames(const std::vector<FloorPattern>& values, const std::string& separator);
+std::string joinedNames(const std::vector<TextureLod>& values, const std::string& separator);
 
 /// The int a value's uniform carries to the shaders: its position in OptionValues.def.
 constexpr int shaderCode(RenderMode mode)
@@ -157,7 +169,7 @@ std::vector<IntersectionMethod> methodsSharingPackedData(IntersectionMethod meth
 bool applyRaytraceOptions(const std::string& text, RaytraceOptions& options, std::string& error);
 
 /// Every setting spelled as an option string that applyRaytraceOptions parses back to the same
-/// settings: "depth=4 mode=fixed-reflective method=watertight accel=bvh debug=off", then
+/// settings: "depth=4 mode=fixed-reflective method=watertight accel=bvh debug=off lod=off", then
 /// disable=NAME for each speed-up compiled out, then each reflect= rule in order (the coefficient
 /// as the shortest decimal that reads back to the same float), then floor=COEF (":plain" added
 /// for that pattern) when a floor is present, then "stats" when set. The tools print it, so that

@@ -49,6 +49,11 @@ std::string glslDisableDefine(TracerSpeedUp speedUp)
     return constantName("OSGRT_DISABLE_", tracerSpeedUpName(speedUp));
 }
 
+std::string glslTextureLodDefine(TextureLod lod)
+{
+    return constantName("OSGRT_LOD_", textureLodName(lod));
+}
+
 std::vector<std::string> shaderDefineNames()
 {
     std::vector<std::string> names = {traversalCountersDefine, sceneHasTexturesDefine,
@@ -56,6 +61,8 @@ std::vector<std::string> shaderDefineNames()
                                       sceneLightCountDefine};
     for (TracerSpeedUp speedUp : allTracerSpeedUps())
         names.push_back(glslDisableDefine(speedUp));
+    for (TextureLod lod : allTextureLods())
+        if (lod != TextureLod::Off) names.push_back(glslTextureLodDefine(lod));
     return names;
 }
 

@@ -28,6 +28,10 @@ std::string glslConstantName(DebugOutput output);
 /// the option value in capitals with '-' as '_' (OSGRT_DISABLE_STACK_LINKS).
 std::string glslDisableDefine(TracerSpeedUp speedUp);
 
+/// The preprocessor name that compiles a texture level-of-detail method into pass 2's program:
+/// OSGRT_LOD_ and the option value in capitals (OSGRT_LOD_CONES); lod=off sets none.
+std::string glslTextureLodDefine(TextureLod lod);
+
 /// The preprocessor name that compiles shaders/traversal_counters.glsl's counters in, for
 /// debug=traversal-counts only.
 constexpr const char* traversalCountersDefine = "OSGRT_TRAVERSAL_COUNTERS";

@@ -54,17 +54,20 @@ check() { # OPTION_STRING [EXPECTED_SETTINGS]
     fi
 }
 
-defaults="mode=fixed-reflective method=watertight accel=bvh debug=off"
+defaults="mode=fixed-reflective method=watertight accel=bvh debug=off lod=off"
 check "" "depth=4 $defaults"
 check "reflect=a:0.5,depth=2" "depth=2 $defaults reflect=a:0.5"
 check "reflect=a:0.5 depth=2" "depth=2 $defaults reflect=a:0.5"
 check "reflect=Mirror*:0.9,reflect=glass?:0.25 reflect=Mirror*:0" \
     "depth=4 $defaults reflect=Mirror*:0.9 reflect=glass?:0.25 reflect=Mirror*:0"
 check "depth=3,mode=shader-all,method=geometric accel=spheres debug=first-hit stats" \
-    "depth=3 mode=shader-all method=geometric accel=spheres debug=first-hit stats"
+    "depth=3 mode=shader-all method=geometric accel=spheres debug=first-hit lod=off stats"
 check " , depth=1 ,,	mode=fixed-all " \
-    "depth=1 mode=fixed-all method=watertight accel=bvh debug=off"
+    "depth=1 mode=fixed-all method=watertight accel=bvh debug=off lod=off"
 check "reflect=a:b:0.3 depth=8" "depth=8 $defaults reflect=a:b:0.3"
+check "lod=cones,disable=stack-links" \
+    "depth=4 mode=fixed-reflective method=watertight accel=bvh debug=off lod=cones disable=stack-links"
+check "lod=trilinear"
 check "floor=0.5,reflect=a:0.25" "depth=4 $defaults reflect=a:0.25 floor=0.5"
 check "floor=0.3:plain stats floor=.75:checker" "depth=4 $defaults floor=0.75 stats"
 check "floor=1:plain" "depth=4 $defaults floor=1:plain"
