@@ -9,6 +9,8 @@
 #pragma import_defines(OSGRT_DISABLE_SCENE_FEATURES, OSGRT_SCENE_LIGHT_COUNT)
 #pragma import_defines(OSGRT_SCENE_HAS_TEXTURES, OSGRT_SCENE_HAS_VERTEX_COLORS)
 #pragma import_defines(OSGRT_SCENE_HAS_SPOT_LIGHTS)
+// lod=cones: textures are sampled at the point's textureLod (ray_cones.glsl).
+#pragma import_defines(OSGRT_LOD_CONES)
 
 /// Eye space to the rebased world frame, composed in double on the CPU every frame
 /// (graph/RebasedViewCallback). Not OSG's float osg_ViewMatrixInverse minus osgrt_sceneOrigin:
@@ -27,6 +29,9 @@ struct SurfacePoint
     bool hasColor;
     vec4 color;
     vec2 texCoord;
+    /// lod=cones only: GL's lambda for the texture lookup (<= 0: level 0 magnified, which the
+    /// rasterized point of pass 2 always uses, as lod=off does everywhere).
+    float textureLod;
 };
 
 /// The eye in the rebased frame.
@@ -167,9 +172,14 @@ vec4 shadeSurface(SurfacePoint point, vec3 viewer)
                      : clamp(current, 0.0, 1.0);
 #if defined(OSGRT_DISABLE_SCENE_FEATURES) || defined(OSGRT_SCENE_HAS_TEXTURES)
     if (drawable.textureIndex >= 0)
-        color = osgrt_applyTexEnv(material.texEnvMode, color,
-                                  sampleSceneTexture(drawable.textureIndex, point.texCoord),
-                                  material.texEnvColor);
+    {
+#ifdef OSGRT_LOD_CONES
+        vec4 texel = sampleSceneTextureLod(drawable.textureIndex, point.texCoord, point.textureLod);
+#else
+        vec4 texel = sampleSceneTexture(drawable.textureIndex, point.texCoord);
+#endif
+        color = osgrt_applyTexEnv(material.texEnvMode, color, texel, material.texEnvColor);
+    }
 #endif
     return color;
 }

@@ -7,6 +7,8 @@
 #include "scene_layout.glsl"
 #include "scene_trace.glsl"
 #include "shared_values.glsl"
+// lod=cones: the reflection starts with this pixel's ray cone (ray_cones.glsl).
+#pragma import_defines(OSGRT_LOD_CONES)
 
 /// The render mode, an OSGRT_MODE_* code (shared_values.glsl): the two fixed-lighting modes
 /// come first, so shader lighting is every code from OSGRT_MODE_SHADER_REFLECTIVE on.
@@ -49,6 +51,13 @@ void main()
     point.hasColor = drawable.colorOffset >= 0;
     point.color = osgrt_vertexColor;
     point.texCoord = osgrt_texCoord;
+    point.textureLod = -1.0;
+#ifdef OSGRT_LOD_CONES
+    // Before any branch that is not uniform: the cone takes screen-space derivatives.
+    vec3 facingShadingNormal = gl_FrontFacing ? point.shadingNormal : -point.shadingNormal;
+    osgrt_reflectionCone = osgrt_mirrorPixelCone(position, osgrt_eyePosition(), direction,
+                                                 facingShadingNormal, !useFlatNormal);
+#endif
 
     vec3 reflection = vec3(0.0);
     if (reflects)

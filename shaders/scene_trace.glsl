@@ -2,6 +2,7 @@
 // docs/shading-model.md §5 (trace, reflect, self-intersection offset).
 #include "intersection.glsl"
 #include "lighting.glsl"
+#include "ray_cones.glsl"
 #include "ray_offset.glsl"
 #include "scene_layout.glsl"
 #include "shared_values.glsl"
@@ -10,6 +11,8 @@
 // that has none.
 #pragma import_defines(OSGRT_DISABLE_SCENE_FEATURES)
 #pragma import_defines(OSGRT_SCENE_HAS_TEXTURES, OSGRT_SCENE_HAS_VERTEX_COLORS)
+// lod=cones: the bounce loop carries a ray cone (ray_cones.glsl).
+#pragma import_defines(OSGRT_LOD_CONES)
 
 /// Bounce limit (docs/shading-model.md §5 maxDepth; 0 = no reflections). At most
 /// OSGRT_MAX_BOUNCES, the loop bound GLSL needs to be constant.
@@ -153,6 +156,7 @@ SurfacePoint surfaceAtHit(RayHit hit, vec3 origin, vec3 direction, out vec3 geom
                       w.z * fetchVertexColor(drawable, hit.triangle, 2);
 #endif
     point.texCoord = vec2(0.0);
+    point.textureLod = -1.0;
 #if defined(OSGRT_DISABLE_SCENE_FEATURES) || defined(OSGRT_SCENE_HAS_TEXTURES)
     if (drawable.texCoordOffset >= 0)
         point.texCoord = w.x * fetchTexCoord(drawable, hit.triangle, 0) +
@@ -179,6 +183,10 @@ void reflectRay(vec3 position, vec3 direction, vec3 shadingNormal, vec3 geometri
     newOrigin = offsetRayOrigin(position, facingNormal);
 }
 
+/// lod=cones: the cone of the ray traceReflection starts with (the caller sets it: the mirror
+/// pixel's, osgrt_mirrorPixelCone); the loop widens it along each ray and by each mirror.
+RayCone osgrt_reflectionCone;
+
 /// trace(ray, 1) of §5, iteratively. The recursion
 ///     trace_j = (1 - k_j) local_j + k_j trace_(j+1)
 /// is linear, so it is accumulated front to back with the product of the coefficients seen so
@@ -204,6 +212,15 @@ vec3 traceReflection(vec3 origin, vec3 direction, out int rays, out RayHit first
         }
         vec3 geometricNormal;
         SurfacePoint point = surfaceAtHit(hit, origin, direction, geometricNormal);
+#ifdef OSGRT_LOD_CONES
+        osgrt_reflectionCone.width += osgrt_reflectionCone.spread * hit.t;
+        SceneInstance hitInstance = fetchInstance(hit.drawable);
+        SceneDrawable hitDrawable = fetchDrawable(hit.drawable);
+        if (hitDrawable.textureIndex >= 0 && hitDrawable.texCoordOffset >= 0)
+            point.textureLod =
+                osgrt_coneTextureLod(hit.triangle, hitDrawable, hitInstance, direction,
+                                     geometricNormal, osgrt_reflectionCone.width);
+#endif
         // §4.2: a point reached by a reflection is lit for a viewer at the ray's origin.
         vec3 local = shadeSurface(point, -direction).rgb;
         float k = fetchDrawable(point.drawable).reflectionCoefficient;
@@ -211,6 +228,11 @@ vec3 traceReflection(vec3 origin, vec3 direction, out int rays, out RayHit first
         {
             color += weight * (1.0 - k) * local;
             weight *= k;
+#ifdef OSGRT_LOD_CONES
+            osgrt_reflectionCone.spread += osgrt_coneCurvatureSpread(
+                hit.triangle, hitInstance, direction, geometricNormal, point.frontFacing,
+                osgrt_reflectionCone.width);
+#endif
             reflectRay(point.position, direction, point.shadingNormal, geometricNormal,
                        point.frontFacing, origin, direction);
             continue;

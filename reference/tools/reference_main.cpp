@@ -51,7 +51,8 @@ int run(const osgrt::reference::ReferenceOptions& options)
                                     "the original scene (reflect= rules go in -O)");
 
     // -O is read by the plugin's own parser, so a string means here what it means to the
-    // plugin; the tracer uses its reflect= rules, floor= and a depth= (which replaces --depth).
+    // plugin; the tracer uses its reflect= rules, floor=, a depth= (which replaces --depth) and
+    // lod= (lod=cones traces ray cones, reference/tracer/RayCones.h).
     osgrt::RaytraceOptions settings;
     settings.depth = options.maxDepth;
     std::string error;
@@ -104,7 +105,8 @@ int run(const osgrt::reference::ReferenceOptions& options)
 
     const auto start = std::chrono::steady_clock::now();
     const ReferenceImages images =
-        renderReference(collected, camera, settings.depth, options.samplesPerPixel);
+        renderReference(collected, camera, settings.depth, options.samplesPerPixel,
+                        settings.lod == osgrt::TextureLod::Cones);
     const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
     std::cout << program << ": traced " << camera.width() << "x" << camera.height() << ", depth "
               << settings.depth << ", " << options.samplesPerPixel << " spp, in " << seconds.count()

@@ -6,6 +6,7 @@ add_library(osgrt_reference_tracer STATIC
   MaterialColours.cpp
   PathSignature.cpp
   ReferenceRenderer.cpp
+  RayCones.cpp
   ReflectionTracer.cpp
   SubPixelPattern.cpp
   SurfacePoint.cpp

@@ -1,6 +1,7 @@
 #include "ReferenceRenderer.h"
 
 #include "PathSignature.h"
+#include "RayCones.h"
 #include "ReflectionTracer.h"
 #include "SubPixelPattern.h"
 #include "SurfacePoint.h"
@@ -44,7 +45,10 @@ public:
     {
     }
 
-    PixelSample trace(const Ray& ray) const
+    /// `conePixel`: lod=cones for this ray, the pixel whose cone the reflection carries (the
+    /// centre ray only: sub-samples of --spp N point-sample, the ground truth is not filtered
+    /// twice).
+    PixelSample trace(const Ray& ray, const int* conePixel = nullptr) const
     {
         PixelSample sample;
         sample.colour = osg::Vec4d(_camera.clearColour());
@@ -68,7 +72,11 @@ public:
         sample.reflectedRay = _tracer.reflectedRay(point, ray);
         sample.reflectionHit =
             _traceScene.closestHit(sample.reflectedRay, 0.0, sample.reflectedHit);
-        const osg::Vec3d reflected = _tracer.trace(sample.reflectedRay, 1);
+        const osg::Vec3d reflected =
+            conePixel ? _tracer.trace(sample.reflectedRay, 1,
+                                      mirrorPixelCone(_camera, conePixel[0], conePixel[1],
+                                                      drawable, hit, point, ray))
+                      : _tracer.trace(sample.reflectedRay, 1);
         sample.reflection = osg::Vec4d(reflected.x(), reflected.y(), reflected.z(), k);
         const osg::Vec3d blended =
             osg::Vec3d(local.x(), local.y(), local.z()) * (1.0 - k) + reflected * k;
@@ -121,7 +129,7 @@ bool isMirrorInteriorPath(const std::vector<int>& path, const CollectedScene& sc
 } // namespace
 
 ReferenceImages renderReference(const CollectedScene& scene, const ViewerCamera& camera,
-                                int maxDepth, int samplesPerPixel)
+                                int maxDepth, int samplesPerPixel, bool rayCones)
 {
     const int width = camera.width(), height = camera.height();
     ReferenceImages images;
@@ -145,7 +153,10 @@ ReferenceImages renderReference(const CollectedScene& scene, const ViewerCamera&
         {
             // The diagnostic images describe the ray through the pixel centre, the one the
             // rasterizer and pass 2 see; with one sample per pixel it is also the colour.
-            writeCentreSample(images, x, row, sampleTracer.trace(camera.primaryRay(x, row)));
+            const int pixel[2] = {x, row};
+            writeCentreSample(images, x, row,
+                              sampleTracer.trace(camera.primaryRay(x, row),
+                                                 rayCones ? pixel : nullptr));
 
             // The box filter: the mean of the stratified sub-samples, each traced exactly as the
             // centre sample is.

@@ -56,9 +56,12 @@ struct ReferenceImages
 /// (docs/shading-model.md). `samplesPerPixel` (SubPixelPattern::isValidCount) = 1: one primary
 /// ray through each pixel centre; N > 1: `colour` is the mean of N stratified, jittered
 /// sub-samples (a box filter over the pixel square), each traced as the one sample is, while the
-/// other images still describe the pixel-centre ray.
+/// other images still describe the pixel-centre ray. `rayCones`: lod=cones, the centre ray's
+/// reflection carries the mirror pixel's ray cone and samples textures at its level of detail
+/// (RayCones.h); sub-samples (N > 1) point-sample, so the supersampled ground truth stays
+/// unfiltered.
 ReferenceImages renderReference(const CollectedScene& scene, const ViewerCamera& camera,
-                                int maxDepth, int samplesPerPixel = 1);
+                                int maxDepth, int samplesPerPixel = 1, bool rayCones = false);
 
 } // namespace osgrt::reference
 

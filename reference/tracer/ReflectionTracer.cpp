@@ -31,17 +31,40 @@ Ray ReflectionTracer::reflectedRay(const SurfacePoint& point, const Ray& incomin
 
 osg::Vec3d ReflectionTracer::trace(const Ray& ray, int depth) const
 {
+    return trace(ray, depth, nullptr);
+}
+
+osg::Vec3d ReflectionTracer::trace(const Ray& ray, int depth, RayCone cone) const
+{
+    return trace(ray, depth, &cone);
+}
+
+osg::Vec3d ReflectionTracer::trace(const Ray& ray, int depth, RayCone* cone) const
+{
     SurfaceHit hit;
     if (!_scene.closestHit(ray, 0.0, hit)) return _clearColour;
 
     const CollectedDrawable& drawable = _scene.scene().drawables[hit.drawable];
-    const SurfacePoint point = describeHit(drawable, hit, ray);
+    SurfacePoint point = describeHit(drawable, hit, ray);
+    if (cone)
+    {
+        cone->width += cone->spread * hit.t;
+        const TextureSampler& sampler = _shader.sampler(hit.drawable);
+        if (sampler.valid() && point.hasTexCoord)
+            point.textureLod = coneTextureLod(drawable, hit.triangle, sampler, ray.direction,
+                                              point.geometricNormal, cone->width);
+    }
     const osg::Vec4d shaded = _shader.shade(hit.drawable, point, -ray.direction);
     const osg::Vec3d local(shaded.x(), shaded.y(), shaded.z());
 
     const double k = drawable.reflectionCoefficient;
     if (k > 0.0 && depth < _maxDepth)
-        return local * (1.0 - k) + trace(reflectedRay(point, ray), depth + 1) * k;
+    {
+        if (cone)
+            cone->spread +=
+                coneCurvatureSpread(drawable, hit.triangle, ray.direction, point, cone->width);
+        return local * (1.0 - k) + trace(reflectedRay(point, ray), depth + 1, cone) * k;
+    }
     return local;
 }
 

@@ -2,6 +2,7 @@
 #define OSGRT_REFERENCE_REFLECTIONTRACER_H
 
 #include "Ray.h"
+#include "RayCones.h"
 #include "SurfacePoint.h"
 #include "SurfaceShader.h"
 #include "TraceScene.h"
@@ -29,6 +30,10 @@ public:
     /// A secondary hit is shaded with VP_e = -ray.direction: its viewer is where the ray came
     /// from.
     osg::Vec3d trace(const Ray& ray, int depth) const;
+    /// The same with lod=cones: `cone` arrives at the ray's origin, widens by its spread over the
+    /// hit distance, sets the hit's texture level of detail, and a reflection adds the hit
+    /// triangle's curvature spread (RayCones.h).
+    osg::Vec3d trace(const Ray& ray, int depth, RayCone cone) const;
 
     /// The ray reflected at `point`, hit by `incoming`:
     ///   n_f = geometric normal turned to the side the ray arrives from (the front normal when
@@ -44,6 +49,8 @@ public:
     int maxDepth() const { return _maxDepth; }
 
 private:
+    osg::Vec3d trace(const Ray& ray, int depth, RayCone* cone) const;
+
     const TraceScene& _scene;
     const SurfaceShader& _shader;
     osg::Vec3d _clearColour;

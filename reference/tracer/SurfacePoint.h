@@ -35,6 +35,9 @@ struct SurfacePoint
     /// Interpolated unit-0 texture coordinate, when the drawable is textured.
     bool hasTexCoord = false;
     osg::Vec2d texCoord;
+    /// GL's level of detail for the texture lookup (TextureSampler::sample): <= 0, level 0
+    /// magnified, unless the ray cones (RayCones.h) set it at a reflection ray's hit.
+    double textureLod = -1.0;
 };
 
 /// Interpolates `drawable`'s attributes at `hit` with the hit's barycentric weights.

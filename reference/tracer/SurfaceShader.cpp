@@ -75,7 +75,8 @@ osg::Vec4d SurfaceShader::shade(std::size_t drawableIndex, const SurfacePoint& p
     const TextureSampler& sampler = _samplers[drawableIndex];
     if (sampler.valid() && point.hasTexCoord)
         colour = applyTexEnv(drawable.texEnvMode, sampler.format(), colour,
-                             sampler.sample(point.texCoord), osg::Vec4d(drawable.texEnvColor));
+                             sampler.sample(point.texCoord, point.textureLod),
+                             osg::Vec4d(drawable.texEnvColor));
     return colour;
 }
 

@@ -45,6 +45,11 @@ public:
     osg::Vec3d primaryViewerDirection(std::size_t drawableIndex, const osg::Vec3d& direction) const;
 
     const std::vector<std::string>& warnings() const { return _warnings; }
+    /// The texture sampler of drawable `drawableIndex` (valid() false when it has none).
+    const TextureSampler& sampler(std::size_t drawableIndex) const
+    {
+        return _samplers[drawableIndex];
+    }
 
 private:
     const CollectedScene& _scene;

@@ -7,6 +7,7 @@
 #include <osg/Vec4d>
 
 #include <string>
+#include <vector>
 
 namespace osgrt::reference
 {
@@ -37,9 +38,16 @@ enum class TexelFormat
 /// 1 - frac(s) for even or odd floor(s), then clamps to the edge; CLAMP clamps s to [0, 1] and
 /// CLAMP_TO_BORDER leaves it, and both take the border colour for indices outside [0, W-1].
 ///
-/// Always level 0 with the magnification filter, whatever the minification filter says, as pass
-/// 2's sampleSceneTexture (shaders/scene_layout.glsl) does: the shading model has no mipmaps
-/// (docs/shading-model.md explains the difference this makes). Image row j is
+/// sample(st) is always level 0 with the magnification filter, whatever the minification filter
+/// says, as pass 2's sampleSceneTexture (shaders/scene_layout.glsl) does under lod=off.
+/// sample(st, lod) is lod=cones: lod <= 0 as sample(st); above 0 the minification filter:
+/// GL_NEAREST and GL_LINEAR on level 0, a GL_*_MIPMAP_* filter on the mipmap levels (GL 4.6
+/// 8.14.3: MIPMAP_NEAREST the level ceil(lod + 1/2) - 1, MIPMAP_LINEAR the levels floor(lod) and
+/// the next blended by frac(lod), lod clamped to the last level; NEAREST_/LINEAR_ inside each).
+/// The levels are GL's chain, max(1, W >> l) x max(1, H >> l) down to 1 x 1, built here in
+/// double by the box filter the packer uses (plugin/pack/MipLevels.h: texel i of the next level
+/// averages source texels floor(i W / w) .. floor((i + 1) W / w) - 1, each axis), without the
+/// packer's RGBA8 rounding per level. Image row j is
 /// texel row j (t grows with it): glTexImage2D's first row is t = 0, and OSG uploads osg::Image
 /// rows in memory order whatever the image's origin says.
 class TextureSampler
@@ -57,11 +65,31 @@ public:
     /// Filtered RGBA at texture coordinate (s, t); components a format lacks read as GL's
     /// defaults (colour 0 for Alpha, alpha 1 for colour-only formats).
     osg::Vec4d sample(const osg::Vec2d& st) const;
+    /// Filtered RGBA at (s, t) with GL's level of detail `lod` (see above).
+    osg::Vec4d sample(const osg::Vec2d& st, double lod) const;
+
+    /// Level 0's size (texel counts for the ray cones' texel area).
+    int width() const { return _image.valid() ? _image->s() : 0; }
+    int height() const { return _image.valid() ? _image->t() : 0; }
+    /// Levels the minification filter reads: the full chain when it mipmaps, else 1.
+    int levelCount() const { return 1 + int(_levels.size()); }
 
 private:
+    /// A mipmap level below level 0, unformatted texels (texel(i, j) values averaged).
+    struct Level
+    {
+        int width = 0;
+        int height = 0;
+        std::vector<osg::Vec4d> texels;
+    };
+
     osg::Vec4d texel(int i, int j) const;
-    osg::Vec4d nearest(double s, double t) const;
-    osg::Vec4d bilinear(double s, double t) const;
+    osg::Vec4d levelTexel(int level, int i, int j) const;
+    osg::Vec4d nearest(int level, double s, double t) const;
+    osg::Vec4d bilinear(int level, double s, double t) const;
+    osg::Vec4d filtered(int level, bool nearestFilter, double s, double t) const;
+    osg::Vec4d formatted(osg::Vec4d value) const;
+    void buildLevels();
     /// Index of texel i along an axis of `size` texels under `wrap`, or -1 for "border".
     static int wrapIndex(int i, int size, osg::Texture::WrapMode wrap);
     static double wrapCoordinate(double s, osg::Texture::WrapMode wrap);
@@ -72,7 +100,9 @@ private:
     osg::Texture::WrapMode _wrapS = osg::Texture::REPEAT;
     osg::Texture::WrapMode _wrapT = osg::Texture::REPEAT;
     bool _nearest = false;
+    osg::Texture::FilterMode _minFilter = osg::Texture::LINEAR;
     osg::Vec4d _borderColour;
+    std::vector<Level> _levels;
 };
 
 } // namespace osgrt::reference

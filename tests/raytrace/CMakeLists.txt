@@ -129,6 +129,7 @@ foreach(test_and_scene
     cornell_box_matches_reference:cornell-box
     facing_mirrors_honour_depth_limit:facing-mirrors
     curved_mirror_reflects_textures_like_reference:curved-mirror-textures
+    ray_cones_match_reference:curved-mirror-textures
     sixteen_textures_all_visible_in_mirror:sixteen-textures
     several_lights_match_reference:several-lights)
   string(REPLACE ":" ";" parts "${test_and_scene}")
@@ -187,6 +188,19 @@ osgrt_add_mutation_test(NAME mutation.raytrace_facing_mirrors.depth_capped_at_2
   SHADER scene_trace.glsl "s/depth < osgrt_maxDepth)/depth < min(osgrt_maxDepth, 2))/"
   EXPECT "^FAIL: d3, mirrors: " "^FAIL: depth 3 changes too few mirror pixels from depth 2 \\(gl\\)"
   REJECT "^FAIL: d[12],"
+  COMMAND ${command} NEEDS_FORK TIMEOUT 600)
+
+# A broken level of detail: the cone's width ignored (the distance term of RTG eq. 34 gone), so
+# every hit samples as if the cone were one unit wide.
+image_test_command(command ray_cones_match_reference curved-mirror-textures)
+osgrt_add_mutation_test(NAME mutation.raytrace_ray_cones.width_ignored
+  SHADER ray_cones.glsl "s/ + log2(max(abs(width), tiny)) -/ -/"
+  EXPECT "^FAIL: cones, mirrors: "
+  COMMAND ${command} NEEDS_FORK TIMEOUT 600)
+# The mirror's curvature left out of the pixel cone's spread (a flat mirror's cone on the sphere).
+osgrt_add_mutation_test(NAME mutation.raytrace_ray_cones.no_mirror_curvature
+  SHADER ray_cones.glsl "s/cone.spread = spread + (curved ? beta : 0.0)/cone.spread = spread/"
+  EXPECT "^FAIL: cones, mirrors: "
   COMMAND ${command} NEEDS_FORK TIMEOUT 600)
 
 image_test_command(command sixteen_textures_all_visible_in_mirror sixteen-textures)
