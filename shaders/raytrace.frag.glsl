@@ -7,8 +7,10 @@
 #include "scene_layout.glsl"
 #include "scene_trace.glsl"
 #include "shared_values.glsl"
-// lod=cones: the reflection starts with this pixel's ray cone (ray_cones.glsl).
+// lod=cones: the reflection starts with this pixel's ray cone (ray_cones.glsl), in a program
+// for a scene with textures.
 #pragma import_defines(OSGRT_LOD_CONES)
+#pragma import_defines(OSGRT_DISABLE_SCENE_FEATURES, OSGRT_SCENE_HAS_TEXTURES)
 
 /// The render mode, an OSGRT_MODE_* code (shared_values.glsl): the two fixed-lighting modes
 /// come first, so shader lighting is every code from OSGRT_MODE_SHADER_REFLECTIVE on.
@@ -52,7 +54,7 @@ void main()
     point.color = osgrt_vertexColor;
     point.texCoord = osgrt_texCoord;
     point.textureLod = -1.0;
-#ifdef OSGRT_LOD_CONES
+#if defined(OSGRT_LOD_CONES) && (defined(OSGRT_DISABLE_SCENE_FEATURES) || defined(OSGRT_SCENE_HAS_TEXTURES))
     // Before any branch that is not uniform: the cone takes screen-space derivatives.
     vec3 facingShadingNormal = gl_FrontFacing ? point.shadingNormal : -point.shadingNormal;
     osgrt_reflectionCone = osgrt_mirrorPixelCone(position, osgrt_eyePosition(), direction,

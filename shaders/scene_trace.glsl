@@ -184,7 +184,8 @@ void reflectRay(vec3 position, vec3 direction, vec3 shadingNormal, vec3 geometri
 }
 
 /// lod=cones: the cone of the ray traceReflection starts with (the caller sets it: the mirror
-/// pixel's, osgrt_mirrorPixelCone); the loop widens it along each ray and by each mirror.
+/// pixel's, osgrt_mirrorPixelCone); the loop widens it along each ray and by each mirror. A
+/// program compiled for a scene without textures carries none of it.
 RayCone osgrt_reflectionCone;
 
 /// trace(ray, 1) of §5, iteratively. The recursion
@@ -212,7 +213,7 @@ vec3 traceReflection(vec3 origin, vec3 direction, out int rays, out RayHit first
         }
         vec3 geometricNormal;
         SurfacePoint point = surfaceAtHit(hit, origin, direction, geometricNormal);
-#ifdef OSGRT_LOD_CONES
+#if defined(OSGRT_LOD_CONES) && (defined(OSGRT_DISABLE_SCENE_FEATURES) || defined(OSGRT_SCENE_HAS_TEXTURES))
         osgrt_reflectionCone.width += osgrt_reflectionCone.spread * hit.t;
         SceneInstance hitInstance = fetchInstance(hit.drawable);
         SceneDrawable hitDrawable = fetchDrawable(hit.drawable);
@@ -228,7 +229,7 @@ vec3 traceReflection(vec3 origin, vec3 direction, out int rays, out RayHit first
         {
             color += weight * (1.0 - k) * local;
             weight *= k;
-#ifdef OSGRT_LOD_CONES
+#if defined(OSGRT_LOD_CONES) && (defined(OSGRT_DISABLE_SCENE_FEATURES) || defined(OSGRT_SCENE_HAS_TEXTURES))
             osgrt_reflectionCone.spread += osgrt_coneCurvatureSpread(
                 hit.triangle, hitInstance, direction, geometricNormal, point.frontFacing,
                 osgrt_reflectionCone.width);
