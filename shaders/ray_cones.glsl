@@ -59,17 +59,25 @@ void osgrt_worldTriangle(int triangle, SceneInstance instance, out vec3 p0, out 
     p2 = instancePointToWorld(instance, stored.position2);
 }
 
-/// RTG eq. 34 at a hit of textured `drawable` with cone width `width`; -1 (magnification)
-/// where the layout holds no vertices.
-float osgrt_coneTextureLod(int triangle, SceneDrawable drawable, SceneInstance instance,
-                           vec3 direction, vec3 geometricNormal, float width)
+/// True when a level of detail can change what `texture` returns: it has levels, or its
+/// minification filter is not its magnification filter. A LINEAR/LINEAR texture (the bundled
+/// scenes') reads level 0 bilinearly at any lod, so its hits skip the computation.
+bool osgrt_lodMatters(SceneTexture texture)
+{
+    return texture.levelCount > 1 || texture.minFilter != texture.magFilter;
+}
+
+/// RTG eq. 34 at a hit of `drawable`, textured with `texture`, with cone width `width`; -1
+/// (magnification) where the layout holds no vertices.
+float osgrt_coneTextureLod(int triangle, SceneDrawable drawable, SceneTexture texture,
+                           SceneInstance instance, vec3 direction, vec3 geometricNormal,
+                           float width)
 {
     if (osgrt_baldwinWeberLayout()) return -1.0;
     vec3 p0, p1, p2;
     osgrt_worldTriangle(triangle, instance, p0, p1, p2);
     vec2 t0, t1, t2;
     fetchTriangleTexCoords(drawable, triangle, t0, t1, t2);
-    SceneTexture texture = fetchTexture(drawable.textureIndex);
     vec2 a = t1 - t0, b = t2 - t0;
     float texelArea = float(texture.width) * float(texture.height) * abs(a.x * b.y - b.x * a.y);
     float worldArea = length(cross(p1 - p0, p2 - p0));

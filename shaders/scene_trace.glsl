@@ -218,9 +218,13 @@ vec3 traceReflection(vec3 origin, vec3 direction, out int rays, out RayHit first
         SceneInstance hitInstance = fetchInstance(hit.drawable);
         SceneDrawable hitDrawable = fetchDrawable(hit.drawable);
         if (hitDrawable.textureIndex >= 0 && hitDrawable.texCoordOffset >= 0)
-            point.textureLod =
-                osgrt_coneTextureLod(hit.triangle, hitDrawable, hitInstance, direction,
-                                     geometricNormal, osgrt_reflectionCone.width);
+        {
+            SceneTexture hitTexture = fetchTexture(hitDrawable.textureIndex);
+            if (osgrt_lodMatters(hitTexture))
+                point.textureLod =
+                    osgrt_coneTextureLod(hit.triangle, hitDrawable, hitTexture, hitInstance,
+                                         direction, geometricNormal, osgrt_reflectionCone.width);
+        }
 #endif
         // §4.2: a point reached by a reflection is lit for a viewer at the ray's origin.
         vec3 local = shadeSurface(point, -direction).rgb;
