@@ -48,7 +48,7 @@ void expectRefusal(const std::string& text, const std::string& message)
 int main()
 {
     const std::string defaults = "depth=4 mode=fixed-reflective method=watertight accel=bvh "
-                                 "debug=off";
+                                 "debug=off lod=off";
     {
         osgrt::RaytraceOptions options;
         CHECK(!options.floor.present);
