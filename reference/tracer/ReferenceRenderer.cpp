@@ -74,8 +74,8 @@ public:
             _traceScene.closestHit(sample.reflectedRay, 0.0, sample.reflectedHit);
         const osg::Vec3d reflected =
             conePixel ? _tracer.trace(sample.reflectedRay, 1,
-                                      mirrorPixelCone(_camera, conePixel[0], conePixel[1],
-                                                      drawable, hit, point, ray))
+                                      mirrorPixelCone(_camera, conePixel[0], conePixel[1], drawable,
+                                                      hit, point, ray))
                       : _tracer.trace(sample.reflectedRay, 1);
         sample.reflection = osg::Vec4d(reflected.x(), reflected.y(), reflected.z(), k);
         const osg::Vec3d blended =
@@ -154,9 +154,9 @@ ReferenceImages renderReference(const CollectedScene& scene, const ViewerCamera&
             // The diagnostic images describe the ray through the pixel centre, the one the
             // rasterizer and pass 2 see; with one sample per pixel it is also the colour.
             const int pixel[2] = {x, row};
-            writeCentreSample(images, x, row,
-                              sampleTracer.trace(camera.primaryRay(x, row),
-                                                 rayCones ? pixel : nullptr));
+            writeCentreSample(
+                images, x, row,
+                sampleTracer.trace(camera.primaryRay(x, row), rayCones ? pixel : nullptr));
 
             // The box filter: the mean of the stratified sub-samples, each traced exactly as the
             // centre sample is.
