@@ -61,10 +61,12 @@ table='0005-cyclic-group.osgt|0005-osgDB-refuse-cyclic-object-references.patch|r
 # run_probe LIBDIR FILE LOG [PRELOAD]: sets rc; fails unless the probe ran on LIBDIR's libosgDB.
 run_probe() {
   rc=0
-  # (Not under ASan, which reserves terabytes of shadow address space.)
-  ([ -n "${4:-}" ] || ulimit -v 3000000
+  # Not under ASan (a preloaded runtime, or the sanitized build's own probe), which reserves
+  # terabytes of shadow address space: there ASan's own allocation limit stands in for it.
+  ([ -n "${4:-}" ] || [ -n "$probe_is_asan" ] || ulimit -v 3000000
    LD_PRELOAD="${4:-}" LD_LIBRARY_PATH="$1" OSG_LIBRARY_PATH="$1" OSG_NOTIFY_LEVEL=WARN \
-     ASAN_OPTIONS=detect_leaks=0 timeout 20 "$probe" "$2") >"$3" 2>&1 || rc=$?
+     ASAN_OPTIONS=detect_leaks=0:max_allocation_size_mb=1024:allocator_may_return_null=0 \
+     timeout 20 "$probe" "$2") >"$3" 2>&1 || rc=$?
   loaded=$(sed -n 's/^libosgDB: *//p' "$3")
   if [ -z "$loaded" ] || [ "$(cd "$(dirname "$loaded")" && pwd -P)" != "$(cd "$1" && pwd -P)" ]; then
     echo "FAIL: the probe did not run on $1's libosgDB (status $rc):"
@@ -72,6 +74,9 @@ run_probe() {
     exit 1
   fi
 }
+
+probe_is_asan=""
+ldd "$probe" 2>/dev/null | grep -q libasan && probe_is_asan=yes
 
 status=0
 pending=0
